@@ -203,7 +203,10 @@ void add_residual_geometry_adjoint(const FlowGeometry& g, const ResidualParams& 
         right = wr;
       }
     }
-    const Cons<D> f = roe(left, right, s, D(0.0));
+    // Rotating frame / moving grid: the face speed is held (its own grid dependence is the
+    // caller's: flow/adjoint/rotor_shape_gradients.hpp, Eq. AR.10).
+    const double vs = params.ale ? params.ale->edge_face_speeds[static_cast<std::size_t>(e)] : 0.0;
+    const Cons<D> f = roe(left, right, s, D(vs));
     D j_e(0.0);
     for (int k = 0; k < 5; ++k) j_e += lam[k] * f[k];
     for (int d = 0; d < 3; ++d) {
@@ -230,7 +233,8 @@ void add_residual_geometry_adjoint(const FlowGeometry& g, const ResidualParams& 
     std::array<D3, 3> a;
     for (int d = 0; d < 3; ++d) a[d] = D3::variable(b.area[d], d);
     const FlowPatch& patch = g.patches[static_cast<std::size_t>(b.patch)];
-    const auto f = boundary_flux(patch.kind, Prim<D3>::from_vector(wd), winf, a, params.gas, patch.values, D3(0.0));
+    const double vb = params.ale ? params.ale->boundary_face_speeds[ib] : 0.0;
+    const auto f = boundary_flux(patch.kind, Prim<D3>::from_vector(wd), winf, a, params.gas, patch.values, D3(vb));
     D3 jb(0.0);
     for (int k = 0; k < 5; ++k) jb += w[5 * b.node + k] * f[k];
     for (int d = 0; d < 3; ++d) bar.boundary[ib][d] += jb.deriv(d);

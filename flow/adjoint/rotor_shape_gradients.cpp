@@ -1,0 +1,476 @@
+#include "flow/adjoint/rotor_shape_gradients.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/dual.hpp"
+#include "core/errors.hpp"
+#include "flow/adjoint/grid_sensitivity.hpp"
+#include "flow/adjoint/point_implicit.hpp"
+#include "flow/boundary_conditions.hpp"
+#include "flow/flow_geometry_active.hpp"
+#include "flow/residual_impl.hpp"
+#include "grids/edges.hpp"
+
+namespace rmdo::flow::adjoint {
+
+namespace {
+
+using C = std::complex<double>;
+template <class S>
+using P3 = grids::Vector3<S>;
+
+bool masked(const FlowGeometry& g, Index i, int k) {
+  return k >= 1 && k <= 3 && (g.symmetry_mask[static_cast<std::size_t>(i)] & (1u << (k - 1)));
+}
+
+template <class S>
+P3<S> midpoint(const P3<S>& a, const P3<S>& b) {
+  return {0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2])};
+}
+
+template <class S, std::size_t N>
+P3<S> mean(const std::array<P3<S>, N>& x, const int* idx, int n) {
+  P3<S> c{S(0.0), S(0.0), S(0.0)};
+  for (int k = 0; k < n; ++k)
+    for (int d = 0; d < 3; ++d) c[d] += x[static_cast<std::size_t>(idx[k])][d];
+  for (int d = 0; d < 3; ++d) c[d] *= 1.0 / n;
+  return c;
+}
+
+/// Ω · ((centroid − x₀) × S) of the triangle (a, b, c): flow/rotating_frame.cpp's TriangleSpeed,
+/// the same operations in the same order, on Scalar points.
+struct TriangleSpeed {
+  std::array<double, 3> omega;
+  grids::Point origin;
+  template <class S>
+  S operator()(const P3<S>& a, const P3<S>& b, const P3<S>& c) const {
+    const P3<S> u = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    const P3<S> v = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const P3<S> s = {0.5 * (u[1] * v[2] - u[2] * v[1]), 0.5 * (u[2] * v[0] - u[0] * v[2]),
+                     0.5 * (u[0] * v[1] - u[1] * v[0])};
+    const P3<S> x = {(a[0] + b[0] + c[0]) / 3.0 - origin[0], (a[1] + b[1] + c[1]) / 3.0 - origin[1],
+                     (a[2] + b[2] + c[2]) / 3.0 - origin[2]};
+    const P3<S> w = {omega[1] * x[2] - omega[2] * x[1], omega[2] * x[0] - omega[0] * x[2],
+                     omega[0] * x[1] - omega[1] * x[0]};
+    return w[0] * s[0] + w[1] * s[1] + w[2] * s[2];
+  }
+};
+
+constexpr std::array<int, 8> identity = {0, 1, 2, 3, 4, 5, 6, 7};
+
+/// The interior facets of one cell (edge midpoint M, cell centroid C, face centroid F):
+/// sink(global edge, signed speed of the facet).
+template <class S, class Sink>
+void cell_facet_speeds(const FlowGeometry& g, const grids::CellTopology& t, const Index* cell,
+                       const std::array<P3<S>, 8>& xc, const TriangleSpeed& speed, Sink&& sink) {
+  const P3<S> c = mean(xc, identity.data(), t.n_nodes);
+  for (int f = 0; f < t.n_faces; ++f) {
+    const P3<S> fc = mean(xc, t.faces[f].data(), t.face_size[f]);
+    for (int k = 0; k < t.face_size[f]; ++k) {
+      const int e = t.face_edge[f][k];
+      const Index a = cell[t.edges[e][0]], b = cell[t.edges[e][1]];
+      const Index ge = g.edges.find(a, b);
+      RMDO_CHECK(ge >= 0, InputError, "rotating frame: edge " << a << "-" << b << " not in the edge list");
+      const int sign = t.face_edge_sign[f][k] * (a < b ? 1 : -1);
+      const P3<S> m = midpoint(xc[static_cast<std::size_t>(t.edges[e][0])], xc[static_cast<std::size_t>(t.edges[e][1])]);
+      sink(ge, static_cast<double>(sign) * speed(m, c, fc));
+    }
+  }
+}
+
+std::vector<int> patch_of_tag(const FlowGeometry& g) {
+  std::vector<int> out;
+  for (std::size_t k = 0; k < g.patches.size(); ++k) {
+    const int tag = g.patches[k].tag;
+    if (tag < 0) continue;
+    if (static_cast<std::size_t>(tag) >= out.size()) out.resize(static_cast<std::size_t>(tag) + 1, -1);
+    out[static_cast<std::size_t>(tag)] = static_cast<int>(k);
+  }
+  return out;
+}
+
+/// The boundary sub-faces of one surface face: sink(boundary entry, speed) per owned corner
+/// ((x_k, m_next, F) + (x_k, F, m_prev)).
+template <class S, class Sink>
+void face_corner_speeds(const FlowGeometry& g, const Index* nodes, int n, int patch, const std::array<P3<S>, 4>& xf,
+                        const TriangleSpeed& speed, Sink&& sink) {
+  const P3<S> fc = mean(xf, identity.data(), n);
+  for (int k = 0; k < n; ++k) {
+    const auto it = std::lower_bound(g.boundary.begin(), g.boundary.end(), std::pair<Index, int>{nodes[k], patch},
+                                     [](const BoundaryNodeFace& b, const std::pair<Index, int>& key) {
+                                       return b.node < key.first || (b.node == key.first && b.patch < key.second);
+                                     });
+    if (it == g.boundary.end() || it->node != nodes[k] || it->patch != patch) continue;  // not owned
+    const auto kk = static_cast<std::size_t>(k), kn = static_cast<std::size_t>((k + 1) % n),
+               kp = static_cast<std::size_t>((k + n - 1) % n);
+    const P3<S> next = midpoint(xf[kk], xf[kn]), prev = midpoint(xf[kp], xf[kk]);
+    sink(static_cast<std::size_t>(it - g.boundary.begin()), speed(xf[kk], next, fc) + speed(xf[kk], fc, prev));
+  }
+}
+
+/// Calls body(nodes, n, patch) for every surface triangle and quadrilateral of the mesh.
+template <class Body>
+void for_each_surface_face(const grids::Mesh& mesh, const FlowGeometry& g, Body&& body) {
+  const auto pot = patch_of_tag(g);
+  for (std::size_t f = 0; f < mesh.tris.size(); ++f)
+    body(mesh.tris[f].data(), 3, pot.at(static_cast<std::size_t>(mesh.tri_tags[f])));
+  for (std::size_t f = 0; f < mesh.quads.size(); ++f)
+    body(mesh.quads[f].data(), 4, pot.at(static_cast<std::size_t>(mesh.quad_tags[f])));
+}
+
+TriangleSpeed frame_speed(const RotatingFrame& frame) { return {frame.omega_vector(), frame.origin}; }
+
+void check_supported(const RotorAdjointContext& ctx, const char* what) {
+  check_rotor_adjoint_supported(ctx, what);
+  const FlowGeometry& g = *ctx.outputs.flow.geometry;
+  const ResidualParams& rp = ctx.outputs.flow.residual;
+  RMDO_CHECK(g.n_owned == g.n_nodes, InputError, what << ": one rank only");
+  RMDO_CHECK(!rp.viscous.enabled, InputError, what << ": Euler only (the rotating-frame adjoint is inviscid)");
+  const bool limited = rp.reconstruction.order >= 2 && rp.reconstruction.limiter != Limiter::none;
+  RMDO_CHECK(!(limited && rp.freeze_limiter), InputError,
+             what << ": the residual's limiter was frozen by the primal; the grid sensitivities evaluate the limiter "
+                     "at the converged state (use first order, no limiter, or a limiter that is not frozen)");
+}
+
+std::vector<P3<Dual<1>>> dual_coords(const grids::Mesh& mesh, std::span<const double> dx) {
+  RMDO_CHECK(dx.size() == 3 * mesh.coords.size(), InputError,
+             "rotor grid tangent: " << dx.size() << " entries for " << mesh.coords.size() << " nodes");
+  std::vector<P3<Dual<1>>> x(mesh.coords.size());
+  for (std::size_t i = 0; i < x.size(); ++i)
+    for (int c = 0; c < 3; ++c) x[i][c] = Dual<1>(mesh.coords[i][c], {dx[3 * i + c]});
+  return x;
+}
+
+/// r_i += V_i Ω × (ρu)_i with active dual volumes (owned, non-strong rows).
+template <class S, class V>
+void add_source(const FlowGeometry& g, const std::array<double, 3>& w, std::span<const S> q, const std::vector<V>& vol,
+                std::span<S> r) {
+  for (Index i = 0; i < g.n_owned; ++i) {
+    const V& v = vol[static_cast<std::size_t>(i)];
+    const S* m = &q[5 * static_cast<std::size_t>(i) + 1];
+    const S s[3] = {w[1] * m[2] - w[2] * m[1], w[2] * m[0] - w[0] * m[2], w[0] * m[1] - w[1] * m[0]};
+    for (int a = 0; a < 3; ++a)
+      if (!masked(g, i, 1 + a)) r[5 * static_cast<std::size_t>(i) + 1 + static_cast<std::size_t>(a)] += v * s[a];
+  }
+}
+
+/// r += R(Q; s_c) − R(Q; s_ale) of the face-speed terms on the active complex geometry: each
+/// edge's Roe flux and boundary flux at the complex face states of this evaluation (the residual's
+/// reconstruction with the active edge vectors and gradients), complex speed minus the held one.
+void add_complex_face_speed_change(const ActiveFlowGeometry<C>& ag, const FlowGeometry& g, const ResidualParams& params,
+                                   ResidualWorkspace<C>& ws, const ActiveFaceSpeeds<C>& sc, std::span<C> r) {
+  const AleTerms& ale = *params.ale;
+  const bool second = params.reconstruction.order >= 2;
+  const bool limited = second && params.reconstruction.limiter != Limiter::none;
+  const double kappa = params.reconstruction.kappa;
+  const RoeFlux<C> roe{params.roe};
+  const Vec<C, 5> ones = {1.0, 1.0, 1.0, 1.0, 1.0};
+  std::vector<C> change(static_cast<std::size_t>(n_eq * g.n_nodes), C(0.0));
+  for (const Index e : ag.active_edges) {
+    const Index i = ag.edges.nodes[e][0], j = ag.edges.nodes[e][1];
+    Prim<C> left = ws.prim[static_cast<std::size_t>(i)], right = ws.prim[static_cast<std::size_t>(j)];
+    if (second) {
+      const auto& rij = ag.edge_vectors[e];
+      const auto qi = left.as_vector(), qj = right.as_vector();
+      const auto gi = flow::detail::grad_dot(&ws.gradients[15 * static_cast<std::size_t>(i)], rij, 1.0);
+      const auto gj = flow::detail::grad_dot(&ws.gradients[15 * static_cast<std::size_t>(j)], rij, -1.0);
+      Vec<C, 5> phil = ones, phir = ones;
+      if (limited)
+        for (int k = 0; k < 5; ++k) {
+          phil[k] = ws.limiter[static_cast<std::size_t>(10 * e + k)];
+          phir[k] = ws.limiter[static_cast<std::size_t>(10 * e + 5 + k)];
+        }
+      const auto wl = Prim<C>::from_vector(umuscl_extrapolate(qi, qj, gi, phil, kappa));
+      const auto wr = Prim<C>::from_vector(umuscl_extrapolate(qj, qi, gj, phir, kappa));
+      if (is_physical(wl) && is_physical(wr)) {
+        left = wl;
+        right = wr;
+      }
+    }
+    const auto& area = ag.metrics.edge_areas[e];
+    const auto fc = roe(left, right, area, sc.edge[static_cast<std::size_t>(e)]);
+    const auto fr = roe(left, right, area, C(ale.edge_face_speeds[static_cast<std::size_t>(e)]));
+    for (int k = 0; k < n_eq; ++k) {
+      change[static_cast<std::size_t>(n_eq * i + k)] += fc[k] - fr[k];
+      change[static_cast<std::size_t>(n_eq * j + k)] -= fc[k] - fr[k];
+    }
+  }
+  const Prim<double> winf = params.freestream.primitive(params.gas);
+  for (std::size_t ib = 0; ib < ag.boundary.size(); ++ib) {
+    const auto& b = ag.boundary[ib];
+    const FlowPatch& patch = g.patches[static_cast<std::size_t>(b.patch)];
+    const auto& w = ws.prim[static_cast<std::size_t>(b.node)];
+    const auto fc = boundary_flux(patch.kind, w, winf, b.area, params.gas, patch.values, sc.boundary[ib]);
+    const auto fr = boundary_flux(patch.kind, w, winf, b.area, params.gas, patch.values, C(ale.boundary_face_speeds[ib]));
+    for (int k = 0; k < n_eq; ++k) change[static_cast<std::size_t>(n_eq * b.node + k)] += fc[k] - fr[k];
+  }
+  for (Index i = 0; i < g.n_owned; ++i)
+    for (int k = 0; k < n_eq; ++k)
+      if (!masked(g, i, k)) r[static_cast<std::size_t>(n_eq * i + k)] += change[static_cast<std::size_t>(n_eq * i + k)];
+}
+
+template <class S, class Geo>
+std::array<S, n_rotor_coefficients> active_rotor_coefficients(const Geo& ag, const RotorOutputContext& ctx,
+                                                              std::span<const Prim<S>> prim, const S& tip) {
+  const auto loads = wall_loads<S, Geo>(ag, prim, ctx.flow.residual.gas, ctx.flow.forces);
+  return detail::rotor_loads_to_coefficients<S>(loads, tip, ctx.rotor, ctx.flow.forces);
+}
+
+}  // namespace
+
+template <class Scalar>
+ActiveFaceSpeeds<Scalar> rotating_frame_face_speeds_at(const grids::Mesh& mesh, const FlowGeometry& g,
+                                                       const RotatingFrame& frame,
+                                                       const std::vector<grids::Vector3<Scalar>>& x) {
+  RMDO_CHECK(mesh.n_nodes() == g.n_nodes && x.size() == static_cast<std::size_t>(g.n_nodes), InputError,
+             "rotating frame: the mesh has " << mesh.n_nodes() << " nodes, the geometry " << g.n_nodes
+                                             << ", the coordinates " << x.size());
+  const TriangleSpeed speed = frame_speed(frame);
+  ActiveFaceSpeeds<Scalar> out;
+  out.edge.assign(static_cast<std::size_t>(g.edges.n_edges()), Scalar(0.0));
+  out.boundary.assign(g.boundary.size(), Scalar(0.0));
+  grids::detail::for_each_cell(mesh, [&](grids::CellType type, const Index* cell) {
+    const grids::CellTopology& t = grids::cell_topology(type);
+    std::array<P3<Scalar>, 8> xc{};
+    for (int k = 0; k < t.n_nodes; ++k) xc[static_cast<std::size_t>(k)] = x[static_cast<std::size_t>(cell[k])];
+    cell_facet_speeds<Scalar>(g, t, cell, xc, speed,
+                              [&](Index ge, const Scalar& v) { out.edge[static_cast<std::size_t>(ge)] += v; });
+  });
+  for_each_surface_face(mesh, g, [&](const Index* nodes, int n, int patch) {
+    std::array<P3<Scalar>, 4> xf{};
+    for (int k = 0; k < n; ++k) xf[static_cast<std::size_t>(k)] = x[static_cast<std::size_t>(nodes[k])];
+    face_corner_speeds<Scalar>(g, nodes, n, patch, xf, speed,
+                               [&](std::size_t ib, const Scalar& v) { out.boundary[ib] += v; });
+  });
+  return out;
+}
+
+template ActiveFaceSpeeds<double> rotating_frame_face_speeds_at<double>(const grids::Mesh&, const FlowGeometry&,
+                                                                        const RotatingFrame&,
+                                                                        const std::vector<grids::Vector3<double>>&);
+template ActiveFaceSpeeds<C> rotating_frame_face_speeds_at<C>(const grids::Mesh&, const FlowGeometry&,
+                                                              const RotatingFrame&,
+                                                              const std::vector<grids::Vector3<C>>&);
+template ActiveFaceSpeeds<Dual<1>> rotating_frame_face_speeds_at<Dual<1>>(
+    const grids::Mesh&, const FlowGeometry&, const RotatingFrame&, const std::vector<grids::Vector3<Dual<1>>>&);
+
+void add_face_speed_coordinate_adjoint(const grids::Mesh& mesh, const FlowGeometry& g, const RotatingFrame& frame,
+                                       std::span<const double> edge_bar, std::span<const double> boundary_bar,
+                                       std::vector<double>& xbar) {
+  RMDO_CHECK(xbar.size() == 3 * static_cast<std::size_t>(g.n_nodes) &&
+                 edge_bar.size() == static_cast<std::size_t>(g.edges.n_edges()) &&
+                 boundary_bar.size() == g.boundary.size(),
+             InputError, "face-speed adjoint: sizes do not match the geometry");
+  const TriangleSpeed speed = frame_speed(frame);
+  using D24 = Dual<24>;
+  grids::detail::for_each_cell(mesh, [&](grids::CellType type, const Index* cell) {
+    const grids::CellTopology& t = grids::cell_topology(type);
+    std::array<P3<D24>, 8> xc{};
+    for (int k = 0; k < t.n_nodes; ++k)
+      for (int c = 0; c < 3; ++c)
+        xc[static_cast<std::size_t>(k)][c] = D24::variable(mesh.coords[static_cast<std::size_t>(cell[k])][c], 3 * k + c);
+    D24 j(0.0);
+    cell_facet_speeds<D24>(g, t, cell, xc, speed,
+                           [&](Index ge, const D24& v) { j += edge_bar[static_cast<std::size_t>(ge)] * v; });
+    for (int k = 0; k < t.n_nodes; ++k)
+      for (int c = 0; c < 3; ++c) xbar[3 * static_cast<std::size_t>(cell[k]) + c] += j.deriv(3 * k + c);
+  });
+  using D12 = Dual<12>;
+  for_each_surface_face(mesh, g, [&](const Index* nodes, int n, int patch) {
+    std::array<P3<D12>, 4> xf{};
+    for (int k = 0; k < n; ++k)
+      for (int c = 0; c < 3; ++c)
+        xf[static_cast<std::size_t>(k)][c] = D12::variable(mesh.coords[static_cast<std::size_t>(nodes[k])][c], 3 * k + c);
+    D12 j(0.0);
+    face_corner_speeds<D12>(g, nodes, n, patch, xf, speed,
+                            [&](std::size_t ib, const D12& v) { j += boundary_bar[ib] * v; });
+    for (int k = 0; k < n; ++k)
+      for (int c = 0; c < 3; ++c) xbar[3 * static_cast<std::size_t>(nodes[k]) + c] += j.deriv(3 * k + c);
+  });
+}
+
+void add_rotor_output_geometry_gradient(const RotorOutputFunction& f, const RotorOutputContext& ctx,
+                                        std::span<const double> q, GeometryAdjoint& bar) {
+  using D6 = Dual<6>;
+  const FlowGeometry& g = *ctx.flow.geometry;
+  const auto& gas = ctx.flow.residual.gas;
+  const double pinf = 1.0 / gas.gamma;
+  const auto prim = primitives(g, q, gas);
+  const auto loads = wall_loads<double>(g, std::span<const Prim<double>>(prim), gas, ctx.flow.forces);
+  std::array<D6, 6> ld;
+  for (int k = 0; k < 6; ++k) ld[static_cast<std::size_t>(k)] = D6::variable(loads[static_cast<std::size_t>(k)], k);
+  const auto c = detail::rotor_loads_to_coefficients<D6>(ld, D6(ctx.rotor.tip_mach), ctx.rotor, ctx.flow.forces);
+  const D6 fv = evaluate_rotor_output(f, c);
+  const auto& mp = ctx.flow.forces.moment_point;
+  for (std::size_t ib = 0; ib < g.boundary.size(); ++ib) {
+    const auto& b = g.boundary[ib];
+    if (!is_wall(g.patches[static_cast<std::size_t>(b.patch)].kind)) continue;
+    const auto& x = g.coords[static_cast<std::size_t>(b.node)];
+    std::array<D6, 3> a, r;
+    for (int d = 0; d < 3; ++d) {
+      a[static_cast<std::size_t>(d)] = D6::variable(b.area[static_cast<std::size_t>(d)], d);
+      r[static_cast<std::size_t>(d)] = D6::variable(x[static_cast<std::size_t>(d)] - mp[static_cast<std::size_t>(d)], 3 + d);
+    }
+    const auto l = detail::wall_face_loads(D6(prim[static_cast<std::size_t>(b.node)].p), pinf, a, r);
+    D6 jf(0.0);
+    for (int k = 0; k < 6; ++k) jf += fv.deriv(k) * l[static_cast<std::size_t>(k)];
+    for (int d = 0; d < 3; ++d) {
+      bar.boundary[ib][static_cast<std::size_t>(d)] += jf.deriv(d);
+      bar.coords[static_cast<std::size_t>(b.node)][static_cast<std::size_t>(d)] += jf.deriv(3 + d);
+    }
+  }
+}
+
+std::vector<double> rotor_coordinate_sensitivity(const grids::Mesh& mesh, const LinearisedResidual& lin,
+                                                 const RotorAdjointContext& ctx, const RotorOutputFunction& f,
+                                                 std::span<const double> q, std::span<const double> psi) {
+  check_supported(ctx, "rotor grid sensitivity");
+  const FlowGeometry& g = *ctx.outputs.flow.geometry;
+  const ResidualParams& rp = ctx.outputs.flow.residual;
+  GeometryAdjoint bar = GeometryAdjoint::zeros(g);
+  add_residual_geometry_adjoint(g, rp, q, psi, bar);  // face speeds held (Eq. AR.10)
+  // Source V_i Ω × m_i: ∂/∂V_i = ψ_i · (Ω × m_i) on the rows it reaches.
+  const auto w = ctx.frame.omega_vector();
+  for (Index i = 0; i < g.n_owned; ++i) {
+    const double* m = &q[5 * static_cast<std::size_t>(i) + 1];
+    const double s[3] = {w[1] * m[2] - w[2] * m[1], w[2] * m[0] - w[0] * m[2], w[0] * m[1] - w[1] * m[0]};
+    for (int a = 0; a < 3; ++a)
+      if (!masked(g, i, 1 + a))
+        bar.dual_volumes[static_cast<std::size_t>(i)] += psi[5 * static_cast<std::size_t>(i) + 1 + static_cast<std::size_t>(a)] * s[a];
+  }
+  add_rotor_output_geometry_gradient(f, ctx.outputs, q, bar);
+  auto xbar = geometry_to_coordinates(mesh, g, bar);
+  std::vector<double> eb(static_cast<std::size_t>(g.edges.n_edges())), bb(g.boundary.size());
+  lin.apply_face_speed_transpose(psi, eb, bb);
+  add_face_speed_coordinate_adjoint(mesh, g, ctx.frame, eb, bb, xbar);
+  return xbar;
+}
+
+ShapeGradients rotor_shape_gradients(const grids::Mesh& mesh, const LinearisedResidual& lin,
+                                     const RotorAdjointContext& ctx, std::span<const double> q,
+                                     const std::vector<RotorOutputFunction>& functions,
+                                     const std::vector<std::vector<double>>& adjoints,
+                                     const grids::shape::SurfaceToVolume& chain, std::span<const double> design) {
+  RMDO_CHECK(adjoints.size() == functions.size(), InputError,
+             "rotor shape gradients: " << adjoints.size() << " adjoints for " << functions.size() << " functions");
+  ShapeGradients out;
+  for (std::size_t f = 0; f < functions.size(); ++f) {
+    out.sensitivity.push_back(rotor_coordinate_sensitivity(mesh, lin, ctx, functions[f], q, adjoints[f]));
+    out.gradient.push_back(chain.gradient(design, out.sensitivity.back()));
+  }
+  return out;
+}
+
+void rotor_residual_coordinate_tangent(const grids::Mesh& mesh, const LinearisedResidual& lin,
+                                       const RotorAdjointContext& ctx, std::span<const double> q,
+                                       std::span<const double> dx, std::span<double> out) {
+  using D1 = Dual<1>;
+  check_supported(ctx, "rotor grid tangent");
+  const FlowGeometry& g = *ctx.outputs.flow.geometry;
+  const auto n = static_cast<std::size_t>(n_eq * g.n_nodes);
+  residual_coordinate_tangent(mesh, g, ctx.outputs.flow.residual, q, dx, out);  // face speeds held
+  const auto xd = dual_coords(mesh, dx);
+  const auto sd = rotating_frame_face_speeds_at<D1>(mesh, g, ctx.frame, xd);
+  std::vector<double> de(sd.edge.size()), db(sd.boundary.size()), tmp(n);
+  for (std::size_t k = 0; k < de.size(); ++k) de[k] = sd.edge[k].deriv(0);
+  for (std::size_t k = 0; k < db.size(); ++k) db[k] = sd.boundary[k].deriv(0);
+  lin.apply_face_speed_derivative(de, db, tmp);
+  for (std::size_t k = 0; k < n; ++k) out[k] += tmp[k];
+  const auto ag = build_active_geometry<D1>(mesh, g, xd);
+  std::vector<double> dv(static_cast<std::size_t>(g.n_nodes));
+  for (std::size_t i = 0; i < dv.size(); ++i) dv[i] = ag.metrics.dual_volumes[i].deriv(0);
+  add_source<double, double>(g, ctx.frame.omega_vector(), q, dv, out);
+}
+
+std::vector<double> rotor_output_coordinate_tangent(const grids::Mesh& mesh, const RotorAdjointContext& ctx,
+                                                    std::span<const double> q,
+                                                    const std::vector<RotorOutputFunction>& functions,
+                                                    std::span<const double> dx) {
+  using D1 = Dual<1>;
+  const FlowGeometry& g = *ctx.outputs.flow.geometry;
+  const auto ag = build_active_geometry<D1>(mesh, g, dual_coords(mesh, dx));
+  const auto pw = primitives(g, q, ctx.outputs.flow.residual.gas);
+  std::vector<Prim<D1>> prim(pw.size());
+  for (std::size_t i = 0; i < pw.size(); ++i) {
+    const auto v = pw[i].as_vector();
+    Vec<D1, 5> vd;
+    for (int k = 0; k < 5; ++k) vd[k] = D1(v[k]);
+    prim[i] = Prim<D1>::from_vector(vd);
+  }
+  const auto c = active_rotor_coefficients<D1>(ag, ctx.outputs, std::span<const Prim<D1>>(prim), D1(ctx.outputs.rotor.tip_mach));
+  std::vector<double> out;
+  for (const auto& f : functions) out.push_back(evaluate_rotor_output(f, c).deriv(0));
+  return out;
+}
+
+std::vector<double> rotor_shape_tangent(FlowLinearSolver& solver, const grids::Mesh& mesh,
+                                        const RotorAdjointContext& ctx, std::span<const double> q,
+                                        const std::vector<RotorOutputFunction>& functions,
+                                        const grids::shape::SurfaceToVolume& chain, std::span<const double> design,
+                                        int variable, LinearSolveResult* solve) {
+  RMDO_CHECK(variable >= 0 && variable < static_cast<int>(design.size()), InputError,
+             "rotor shape tangent: variable " << variable << " outside the design vector");
+  std::vector<double> e(design.size(), 0.0);
+  e[static_cast<std::size_t>(variable)] = 1.0;
+  const auto dx = chain.tangent(design, e);
+  std::vector<double> drdx(q.size()), dq;
+  rotor_residual_coordinate_tangent(mesh, solver.linearisation(), ctx, q, dx, drdx);
+  const auto res = solver.solve_tangent(drdx, dq);
+  if (solve) *solve = res;
+  auto out = rotor_output_coordinate_tangent(mesh, ctx, q, functions, dx);
+  std::vector<double> dfdq(q.size());
+  for (std::size_t k = 0; k < functions.size(); ++k) {
+    rotor_output_state_gradient(functions[k], ctx.outputs, q, dfdq);
+    double s = 0.0;
+    for (std::size_t m = 0; m < q.size(); ++m) s += dfdq[m] * dq[m];
+    out[k] += s;
+  }
+  return out;
+}
+
+ComplexStepResult rotor_complex_step_coordinate_derivatives(const RotorAdjointContext& ctx, const grids::Mesh& mesh,
+                                                            const std::vector<grids::Vector3<C>>& x,
+                                                            std::span<const double> q,
+                                                            const std::vector<RotorOutputFunction>& functions,
+                                                            const ComplexStepParams& params,
+                                                            const std::vector<double>* frozen_limiter) {
+  check_rotor_adjoint_supported(ctx, "rotor complex-step solve");
+  const FlowGeometry& g = *ctx.outputs.flow.geometry;
+  RMDO_CHECK(g.n_owned == g.n_nodes, InputError, "rotor complex-step solve: one rank only");
+  const auto ag = build_active_geometry<C>(mesh, g, x);
+  const auto sc = rotating_frame_face_speeds_at<C>(mesh, g, ctx.frame, x);
+  const auto omega = ctx.frame.omega_vector();
+  ResidualParams rp = ctx.outputs.flow.residual;
+  const auto n = static_cast<std::size_t>(n_eq * g.n_nodes);
+  const PointImplicitOperator pre(g, rp, q, params.preconditioner, {}, omega);
+  std::vector<C> qc(n), rc(n);
+  for (std::size_t i = 0; i < n; ++i) qc[i] = C(q[i], 0.0);
+  ResidualWorkspace<C> ws;
+  if (rp.freeze_limiter) {
+    RMDO_CHECK(frozen_limiter != nullptr, InputError,
+               "rotor complex-step solve: a frozen-limiter residual needs its limiter values");
+    ws.limiter = *frozen_limiter;
+  }
+  ComplexStepResult out;
+  ComplexDefectCorrection correction(n, params);
+  const auto precondition = [&](const std::vector<double>& b, std::vector<double>& y) { pre.apply_inverse(b, y); };
+  const bool limited = rp.reconstruction.order >= 2 && rp.reconstruction.limiter != Limiter::none;
+  for (int it = 0;; ++it) {
+    compute_residual<C, C>(ag, rp, qc, rc, ws);
+    RMDO_CHECK(ws.bad_node < 0, AnalysisError, "rotor complex-step solve: non-physical state at node " << ws.bad_node);
+    if (limited) rp.freeze_limiter = true;  // frozen at q (iteration 0 evaluates it at the real state)
+    add_source<C, C>(g, omega, qc, ag.metrics.dual_volumes, rc);
+    add_complex_face_speed_change(ag, g, rp, ws, sc, rc);
+    if (correction.step(it, rc, qc, precondition, out)) break;
+  }
+  const auto c = active_rotor_coefficients<C>(ag, ctx.outputs, std::span<const Prim<C>>(ws.prim), C(ctx.outputs.rotor.tip_mach));
+  for (const auto& f : functions) {
+    const C val = evaluate_rotor_output(f, c);
+    out.values.push_back(val.real());
+    out.derivative.push_back(val.imag() / params.step);
+  }
+  return out;
+}
+
+}  // namespace rmdo::flow::adjoint
