@@ -1,11 +1,182 @@
 #include "flow/block_ilu.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 namespace rmdo::flow {
 
-BlockIlu0::BlockIlu0(const FlowGeometry& g) : g_(g), n_(g.n_owned) {
+namespace {
+
+// N×N row-major block kernels of the factorisation and the solves. For N = 5 they perform the
+// operations of flow/block_lu.hpp's block_multiply, block_multiply_subtract and block_inverse in
+// the same order; for N = 4 (the reduced blocks) the same operations less those whose factor is
+// an exact zero of the 5×5 block, hence the same values.
+template <int N>
+using Blk = std::array<double, N * N>;
+
+template <int N>
+Blk<N> multiply(const Blk<N>& a, const Blk<N>& b) {
+  Blk<N> c{};
+  for (int r = 0; r < N; ++r)
+    for (int k = 0; k < N; ++k) {
+      const double ark = a[N * r + k];
+      for (int j = 0; j < N; ++j) c[N * r + j] += ark * b[N * k + j];
+    }
+  return c;
+}
+
+template <int N>
+void multiply_subtract(const Blk<N>& a, const Blk<N>& b, Blk<N>& c) {
+  for (int r = 0; r < N; ++r)
+    for (int k = 0; k < N; ++k) {
+      const double ark = a[N * r + k];
+      for (int j = 0; j < N; ++j) c[N * r + j] -= ark * b[N * k + j];
+    }
+}
+
+template <int N>
+void multiply_subtract(const Blk<N>& a, const double* x, double* y) {
+  for (int r = 0; r < N; ++r) {
+    double acc = 0.0;
+    for (int k = 0; k < N; ++k) acc += a[N * r + k] * x[k];
+    y[r] -= acc;
+  }
+}
+
+/// Inverse by LU with partial pivoting (getrf row swaps, then getrs on the unit columns).
+template <int N>
+Blk<N> inverse(const Blk<N>& m) {
+  Blk<N> a = m;
+  int piv[N];
+  for (int k = 0; k < N; ++k) {
+    int p = k;
+    for (int r = k + 1; r < N; ++r)
+      if (std::abs(a[N * r + k]) > std::abs(a[N * p + k])) p = r;
+    piv[k] = p;
+    if (p != k)
+      for (int c = 0; c < N; ++c) std::swap(a[N * k + c], a[N * p + c]);
+    const double inv = 1.0 / a[N * k + k];
+    for (int r = k + 1; r < N; ++r) {
+      const double f = a[N * r + k] * inv;
+      a[N * r + k] = f;
+      for (int c = k + 1; c < N; ++c) a[N * r + c] -= f * a[N * k + c];
+    }
+  }
+  Blk<N> out{};
+  for (int col = 0; col < N; ++col) {
+    double e[N] = {};
+    e[col] = 1.0;
+    for (int k = 0; k < N; ++k)
+      if (piv[k] != k) std::swap(e[k], e[piv[k]]);
+    for (int k = 0; k < N; ++k)
+      for (int r = k + 1; r < N; ++r) e[r] -= a[N * r + k] * e[k];
+    for (int k = N - 1; k >= 0; --k) {
+      for (int c = k + 1; c < N; ++c) e[k] -= a[N * k + c] * e[c];
+      e[k] /= a[N * k + k];
+    }
+    for (int r = 0; r < N; ++r) out[N * r + col] = e[r];
+  }
+  return out;
+}
+
+// IKJ ILU(0) (Saad, Alg. 10.4) with blocks: for k < i in row i, L_ik = A_ik U_kk⁻¹, then
+// A_ij −= L_ik U_kj for every j > k present in row i; the pivots are stored inverted.
+template <int N>
+void factor_in_place(Index n, const std::vector<Index>& row_start, const std::vector<Index>& column,
+                     const std::vector<Index>& diagonal_position, std::vector<Blk<N>>& values) {
+  std::vector<Index> where(static_cast<std::size_t>(n), -1);  // column → position in row i
+  for (Index i = 0; i < n; ++i) {
+    for (Index p = row_start[i]; p < row_start[i + 1]; ++p) where[static_cast<std::size_t>(column[p])] = p;
+    for (Index p = row_start[i]; p < diagonal_position[i]; ++p) {
+      const Index k = column[p];
+      Blk<N>& lik = values[static_cast<std::size_t>(p)];
+      lik = multiply<N>(lik, values[static_cast<std::size_t>(diagonal_position[k])]);
+      for (Index q = diagonal_position[k] + 1; q < row_start[k + 1]; ++q) {
+        const Index w = where[static_cast<std::size_t>(column[q])];
+        if (w >= 0) multiply_subtract<N>(lik, values[static_cast<std::size_t>(q)], values[static_cast<std::size_t>(w)]);
+      }
+    }
+    Blk<N>& d = values[static_cast<std::size_t>(diagonal_position[i])];
+    d = inverse<N>(d);
+    for (Index p = row_start[i]; p < row_start[i + 1]; ++p) where[static_cast<std::size_t>(column[p])] = -1;
+  }
+}
+
+/// z = (L U)⁻¹ b, N values per node in both.
+template <int N>
+void solve_blocks(Index n, const std::vector<Index>& row_start, const std::vector<Index>& column,
+                  const std::vector<Index>& diagonal_position, const std::vector<Blk<N>>& values, const double* b,
+                  double* z) {
+  // L y = b (unit diagonal), then U z = y.
+  for (Index i = 0; i < n; ++i) {
+    double y[N];
+    for (int m = 0; m < N; ++m) y[m] = b[static_cast<std::size_t>(N * i + m)];
+    for (Index p = row_start[i]; p < diagonal_position[i]; ++p)
+      multiply_subtract<N>(values[static_cast<std::size_t>(p)], &z[static_cast<std::size_t>(N * column[p])], y);
+    for (int m = 0; m < N; ++m) z[static_cast<std::size_t>(N * i + m)] = y[m];
+  }
+  for (Index i = n; i-- > 0;) {
+    double y[N];
+    for (int m = 0; m < N; ++m) y[m] = z[static_cast<std::size_t>(N * i + m)];
+    for (Index p = diagonal_position[i] + 1; p < row_start[i + 1]; ++p)
+      multiply_subtract<N>(values[static_cast<std::size_t>(p)], &z[static_cast<std::size_t>(N * column[p])], y);
+    const Blk<N>& dinv = values[static_cast<std::size_t>(diagonal_position[i])];
+    for (int r = 0; r < N; ++r) {
+      double acc = 0.0;
+      for (int c = 0; c < N; ++c) acc += dinv[static_cast<std::size_t>(N * r + c)] * y[c];
+      z[static_cast<std::size_t>(N * i + r)] = acc;
+    }
+  }
+}
+
+/// z = (L U)⁻ᵀ b, N values per node in both (z may not alias b).
+template <int N>
+void solve_transposed_blocks(Index n, const std::vector<Index>& row_start, const std::vector<Index>& column,
+                             const std::vector<Index>& diagonal_position, const std::vector<Blk<N>>& values,
+                             const double* b, double* z) {
+  // Uᵀ y = b: row i of Uᵀ is D_iᵀ y_i + Σ_{k<i} U_kiᵀ y_k, so once y_i is known its
+  // contributions U_ijᵀ y_i (the stored row i of U) leave the pending right-hand sides of j > i.
+  std::copy(b, b + static_cast<std::ptrdiff_t>(N * n), z);
+  for (Index i = 0; i < n; ++i) {
+    double* zi = &z[static_cast<std::size_t>(N * i)];
+    const Blk<N>& dinv = values[static_cast<std::size_t>(diagonal_position[i])];
+    double y[N];
+    for (int r = 0; r < N; ++r) {
+      double acc = 0.0;
+      for (int c = 0; c < N; ++c) acc += dinv[static_cast<std::size_t>(N * c + r)] * zi[c];
+      y[r] = acc;
+    }
+    for (int r = 0; r < N; ++r) zi[r] = y[r];
+    for (Index p = diagonal_position[i] + 1; p < row_start[i + 1]; ++p) {
+      const Blk<N>& u = values[static_cast<std::size_t>(p)];
+      double* zj = &z[static_cast<std::size_t>(N * column[p])];
+      for (int c = 0; c < N; ++c) {
+        double acc = 0.0;
+        for (int r = 0; r < N; ++r) acc += u[static_cast<std::size_t>(N * r + c)] * y[r];
+        zj[c] -= acc;
+      }
+    }
+  }
+  // Lᵀ z = y: unit block upper; row i is z_i + Σ_{k>i} L_kiᵀ z_k, so from the last row up, z_i
+  // is final when reached and L_ikᵀ z_i leaves the rows k < i.
+  for (Index i = n; i-- > 0;) {
+    const double* zi = &z[static_cast<std::size_t>(N * i)];
+    for (Index p = row_start[i]; p < diagonal_position[i]; ++p) {
+      const Blk<N>& l = values[static_cast<std::size_t>(p)];
+      double* zk = &z[static_cast<std::size_t>(N * column[p])];
+      for (int c = 0; c < N; ++c) {
+        double acc = 0.0;
+        for (int r = 0; r < N; ++r) acc += l[static_cast<std::size_t>(N * r + c)] * zi[r];
+        zk[c] -= acc;
+      }
+    }
+  }
+}
+
+}  // namespace
+
+BlockIlu0::BlockIlu0(const FlowGeometry& g, bool reduce) : g_(g), n_(g.n_owned) {
   const auto& E = g.edges;
   row_start_.assign(static_cast<std::size_t>(n_) + 1, 0);
   diagonal_position_.resize(static_cast<std::size_t>(n_));
@@ -26,12 +197,56 @@ BlockIlu0::BlockIlu0(const FlowGeometry& g) : g_(g), n_(g.n_owned) {
     }
     row_start_[static_cast<std::size_t>(i) + 1] = static_cast<Index>(column_.size());
   }
-  values_.resize(column_.size());
+  // A reduction candidate: a symmetry component strong at every owned node (the 2-D mode's span).
+  if (reduce && n_ > 0)
+    for (int a = 0; a < 3 && span_ < 0; ++a) {
+      bool all = true;
+      for (Index i = 0; i < n_ && all; ++i) all = (g.symmetry_mask[static_cast<std::size_t>(i)] & (1u << a)) != 0;
+      if (all) span_ = 1 + a;
+    }
+  if (span_ > 0)
+    for (int c = 0, m = 0; c < 5; ++c)
+      if (c != span_) kept_[static_cast<std::size_t>(m++)] = c;
 }
 
-void BlockIlu0::factor(const BlockJacobian& jac, std::span<const Block> diagonal) {
+bool BlockIlu0::gather_reduced(const BlockJacobian& jac, std::span<const Block> diagonal) {
   const auto& E = g_.edges;
-  // Gather A: ∂R_i/∂Q_o is edge_right for e = (i, o) and −edge_left for e = (o, i).
+  const auto s = static_cast<std::size_t>(span_);
+  values4_.resize(column_.size());
+  for (Index i = 0; i < n_; ++i) {
+    const unsigned mask = g_.symmetry_mask[static_cast<std::size_t>(i)];
+    for (Index p = row_start_[i]; p < row_start_[i + 1]; ++p) {
+      Block4& a = values4_[static_cast<std::size_t>(p)];
+      const Index e = entry_edge_[static_cast<std::size_t>(p)];
+      const Block* src = nullptr;
+      double sign = 1.0;
+      if (e < 0) {
+        src = &diagonal[static_cast<std::size_t>(i)];
+        // The span row must be the unit row.
+        for (std::size_t c = 0; c < 5; ++c)
+          if ((*src)[5 * s + c] != (c == s ? 1.0 : 0.0)) return false;
+      } else if (E.nodes[e][0] == i) {
+        src = &jac.edge_right[static_cast<std::size_t>(e)];
+      } else {
+        src = &jac.edge_left[static_cast<std::size_t>(e)];
+        sign = -1.0;
+      }
+      for (std::size_t r = 0; r < 4; ++r) {
+        const auto rr = static_cast<std::size_t>(kept_[r]);
+        const bool strong = e >= 0 && rr >= 1 && rr <= 3 && (mask & (1u << (rr - 1)));
+        if ((*src)[5 * rr + s] != 0.0 && !strong) return false;  // the span column couples: no reduction
+        for (std::size_t c = 0; c < 4; ++c)
+          a[4 * r + c] = strong ? 0.0 : sign * (*src)[5 * rr + static_cast<std::size_t>(kept_[c])];
+      }
+    }
+  }
+  return true;
+}
+
+void BlockIlu0::gather_full(const BlockJacobian& jac, std::span<const Block> diagonal) {
+  const auto& E = g_.edges;
+  // ∂R_i/∂Q_o is edge_right for e = (i, o) and −edge_left for e = (o, i).
+  values_.resize(column_.size());
   for (Index i = 0; i < n_; ++i) {
     const unsigned mask = g_.symmetry_mask[static_cast<std::size_t>(i)];
     for (Index p = row_start_[i]; p < row_start_[i + 1]; ++p) {
@@ -52,87 +267,55 @@ void BlockIlu0::factor(const BlockJacobian& jac, std::span<const Block> diagonal
           for (int c = 0; c < 5; ++c) a[static_cast<std::size_t>(5 * (1 + d) + c)] = 0.0;
     }
   }
-  // IKJ ILU(0) (Saad, Alg. 10.4) with blocks: for k < i in row i, L_ik = A_ik U_kk⁻¹, then
-  // A_ij −= L_ik U_kj for every j > k present in row i.
-  std::vector<Index> where(static_cast<std::size_t>(n_), -1);  // column → position in row i
-  for (Index i = 0; i < n_; ++i) {
-    for (Index p = row_start_[i]; p < row_start_[i + 1]; ++p) where[static_cast<std::size_t>(column_[p])] = p;
-    for (Index p = row_start_[i]; p < diagonal_position_[i]; ++p) {
-      const Index k = column_[p];
-      Block& lik = values_[static_cast<std::size_t>(p)];
-      lik = block_multiply(lik, values_[static_cast<std::size_t>(diagonal_position_[k])]);
-      for (Index q = diagonal_position_[k] + 1; q < row_start_[k + 1]; ++q) {
-        const Index w = where[static_cast<std::size_t>(column_[q])];
-        if (w >= 0) block_multiply_subtract(lik, values_[static_cast<std::size_t>(q)], values_[static_cast<std::size_t>(w)]);
-      }
-    }
-    Block& d = values_[static_cast<std::size_t>(diagonal_position_[i])];
-    d = block_inverse(d);
-    for (Index p = row_start_[i]; p < row_start_[i + 1]; ++p) where[static_cast<std::size_t>(column_[p])] = -1;
+}
+
+void BlockIlu0::factor(const BlockJacobian& jac, std::span<const Block> diagonal) {
+  reduced_ = span_ > 0 && gather_reduced(jac, diagonal);
+  if (reduced_) {
+    values_.clear();
+    factor_in_place<4>(n_, row_start_, column_, diagonal_position_, values4_);
+    return;
   }
+  values4_.clear();
+  gather_full(jac, diagonal);
+  factor_in_place<5>(n_, row_start_, column_, diagonal_position_, values_);
 }
 
 void BlockIlu0::solve(std::span<const double> b, std::span<double> z) const {
-  // L y = b (unit diagonal), then U z = y.
-  for (Index i = 0; i < n_; ++i) {
-    double y[5];
-    for (int m = 0; m < 5; ++m) y[m] = b[static_cast<std::size_t>(n_eq * i + m)];
-    for (Index p = row_start_[i]; p < diagonal_position_[i]; ++p)
-      block_multiply_subtract(values_[static_cast<std::size_t>(p)], &z[static_cast<std::size_t>(n_eq * column_[p])], y);
-    for (int m = 0; m < 5; ++m) z[static_cast<std::size_t>(n_eq * i + m)] = y[m];
+  if (!reduced_) {
+    solve_blocks<5>(n_, row_start_, column_, diagonal_position_, values_, b.data(), z.data());
+    return;
   }
-  for (Index i = n_; i-- > 0;) {
-    double y[5];
-    for (int m = 0; m < 5; ++m) y[m] = z[static_cast<std::size_t>(n_eq * i + m)];
-    for (Index p = diagonal_position_[i] + 1; p < row_start_[i + 1]; ++p)
-      block_multiply_subtract(values_[static_cast<std::size_t>(p)], &z[static_cast<std::size_t>(n_eq * column_[p])], y);
-    const Block& dinv = values_[static_cast<std::size_t>(diagonal_position_[i])];
-    for (int r = 0; r < 5; ++r) {
-      double acc = 0.0;
-      for (int c = 0; c < 5; ++c) acc += dinv[static_cast<std::size_t>(5 * r + c)] * y[c];
-      z[static_cast<std::size_t>(n_eq * i + r)] = acc;
-    }
+  const auto n = static_cast<std::size_t>(n_);
+  packed_b_.resize(4 * n);
+  packed_z_.resize(4 * n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t m = 0; m < 4; ++m) packed_b_[4 * i + m] = b[5 * i + static_cast<std::size_t>(kept_[m])];
+  solve_blocks<4>(n_, row_start_, column_, diagonal_position_, values4_, packed_b_.data(), packed_z_.data());
+  const auto s = static_cast<std::size_t>(span_);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t m = 0; m < 4; ++m) z[5 * i + static_cast<std::size_t>(kept_[m])] = packed_z_[4 * i + m];
+    z[5 * i + s] = b[5 * i + s];  // the unit row
   }
 }
 
 void BlockIlu0::solve_transposed(std::span<const double> b, std::span<double> z) const {
-  // Uᵀ y = b: row i of Uᵀ is D_iᵀ y_i + Σ_{k<i} U_kiᵀ y_k, so once y_i is known its
-  // contributions U_ijᵀ y_i (the stored row i of U) leave the pending right-hand sides of j > i.
-  const auto n5 = static_cast<std::size_t>(n_eq * n_);
-  std::copy(b.begin(), b.begin() + static_cast<std::ptrdiff_t>(n5), z.begin());
-  for (Index i = 0; i < n_; ++i) {
-    double* zi = &z[static_cast<std::size_t>(n_eq * i)];
-    const Block& dinv = values_[static_cast<std::size_t>(diagonal_position_[i])];
-    double y[5];
-    for (int r = 0; r < 5; ++r) {
-      double acc = 0.0;
-      for (int c = 0; c < 5; ++c) acc += dinv[static_cast<std::size_t>(5 * c + r)] * zi[c];
-      y[r] = acc;
-    }
-    for (int r = 0; r < 5; ++r) zi[r] = y[r];
-    for (Index p = diagonal_position_[i] + 1; p < row_start_[i + 1]; ++p) {
-      const Block& u = values_[static_cast<std::size_t>(p)];
-      double* zj = &z[static_cast<std::size_t>(n_eq * column_[p])];
-      for (int c = 0; c < 5; ++c) {
-        double acc = 0.0;
-        for (int r = 0; r < 5; ++r) acc += u[static_cast<std::size_t>(5 * r + c)] * y[r];
-        zj[c] -= acc;
-      }
-    }
+  if (!reduced_) {
+    solve_transposed_blocks<5>(n_, row_start_, column_, diagonal_position_, values_, b.data(), z.data());
+    return;
   }
-  // Lᵀ z = y: unit block upper; row i is z_i + Σ_{k>i} L_kiᵀ z_k, so from the last row up, z_i
-  // is final when reached and L_ikᵀ z_i leaves the rows k < i.
-  for (Index i = n_; i-- > 0;) {
-    const double* zi = &z[static_cast<std::size_t>(n_eq * i)];
-    for (Index p = row_start_[i]; p < diagonal_position_[i]; ++p) {
-      const Block& l = values_[static_cast<std::size_t>(p)];
-      double* zk = &z[static_cast<std::size_t>(n_eq * column_[p])];
-      for (int c = 0; c < 5; ++c) {
-        double acc = 0.0;
-        for (int r = 0; r < 5; ++r) acc += l[static_cast<std::size_t>(5 * r + c)] * zi[r];
-        zk[c] -= acc;
-      }
-    }
+  const auto n = static_cast<std::size_t>(n_);
+  packed_b_.resize(4 * n);
+  packed_z_.resize(4 * n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t m = 0; m < 4; ++m) packed_b_[4 * i + m] = b[5 * i + static_cast<std::size_t>(kept_[m])];
+  solve_transposed_blocks<4>(n_, row_start_, column_, diagonal_position_, values4_, packed_b_.data(),
+                             packed_z_.data());
+  // The span column of every block is zero outside its unit diagonal entry: Aᵀ keeps the unit row.
+  const auto s = static_cast<std::size_t>(span_);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t m = 0; m < 4; ++m) z[5 * i + static_cast<std::size_t>(kept_[m])] = packed_z_[4 * i + m];
+    z[5 * i + s] = b[5 * i + s];
   }
 }
 

@@ -9,6 +9,16 @@
 /// preconditioner, and with it the iteration count, depends on the partition; the converged
 /// solution does not. Rows of strongly imposed symmetry components are unit rows (as in the
 /// point-implicit sweeps): their off-diagonal entries are zero.
+///
+/// Reduced blocks (the 2-D mode, flow/two_dimensional.hpp): where one symmetry component is a
+/// strong row at every owned node and no other row of A depends on it (its column is exactly
+/// zero outside the unit diagonal entry, checked at each factorisation), A is that unit row ⊕
+/// the 4×4 blocks of the other components, and those are factorised instead: (4/5)³ of the
+/// factorisation's products, (4/5)² of a solve's. The 4×4 LU with partial pivoting performs the
+/// 5×5 one's operations less the ones with an exact zero factor, so the factors and the solves
+/// are those of the 5×5 path (tests/unit/flow/test_block_ilu.cpp compares them); the span
+/// component of z is b's. Otherwise (or with `reduce` false) the 5×5 blocks are used.
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -22,7 +32,7 @@ namespace rmdo::flow {
 class BlockIlu0 {
  public:
   /// The pattern of the owned rows of `geometry` (which must outlive this object).
-  explicit BlockIlu0(const FlowGeometry& geometry);
+  explicit BlockIlu0(const FlowGeometry& geometry, bool reduce = true);
 
   /// Factorises A with diagonal blocks `diagonal` (one per owned node, pseudo-time term and
   /// unit symmetry rows included) and the edge blocks of `jacobian` (rows masked by
@@ -40,16 +50,29 @@ class BlockIlu0 {
   void solve_transposed(std::span<const double> b, std::span<double> z) const;
 
   /// Stored blocks (pattern size), for memory figures.
-  std::size_t n_blocks() const { return values_.size(); }
+  std::size_t n_blocks() const { return column_.size(); }
+  /// Bytes of the stored factors (4×4 or 5×5 blocks, whichever the last factor() used).
+  std::size_t value_bytes() const { return values_.size() * sizeof(Block) + values4_.size() * sizeof(Block4); }
+  /// The component (1–3) the last factor() left out of its 4×4 blocks, or −1 (5×5 blocks).
+  int reduced_component() const { return reduced_ ? span_ : -1; }
 
  private:
+  using Block4 = std::array<double, 16>;
+  bool gather_reduced(const BlockJacobian& jacobian, std::span<const Block> diagonal);
+  void gather_full(const BlockJacobian& jacobian, std::span<const Block> diagonal);
+
   const FlowGeometry& g_;
   Index n_ = 0;
+  int span_ = -1;        // the strong component at every owned node (reduction candidate), or −1
+  bool reduced_ = false;  // the last factor() used 4×4 blocks
+  std::array<int, 4> kept_{};  // the components of the 4×4 blocks, increasing
+  mutable std::vector<double> packed_b_, packed_z_;  // 4 per node: the reduced solves' vectors
   std::vector<Index> row_start_;  // CSR over owned rows, columns increasing, diagonal included
   std::vector<Index> column_;
   std::vector<Index> diagonal_position_;
   std::vector<Index> entry_edge_;  // edge of an off-diagonal entry (−1 on the diagonal)
   std::vector<Block> values_;      // L (strictly lower), U (upper), diagonal: inverted pivots
+  std::vector<Block4> values4_;    // the same, 4×4 (reduced_)
 };
 
 }  // namespace rmdo::flow

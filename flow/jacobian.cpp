@@ -28,6 +28,21 @@ Block primitive_jacobian(const double* q, double gamma) {
   return m;
 }
 
+/// f · dw for dw = primitive_jacobian(q): block_multiply's sums in its order, less the terms
+/// whose dw factor is a structural zero (row 0 is e₀; column 1+k has entries in rows 1+k and
+/// 4 only; column 4 in row 4 only), hence its values (adding a ±0 product is exact).
+Block multiply_primitive_jacobian(const Block& f, const Block& dw) {
+  Block c;
+  for (int r = 0; r < 5; ++r) {
+    const double* fr = &f[static_cast<std::size_t>(5 * r)];
+    double* cr = &c[static_cast<std::size_t>(5 * r)];
+    cr[0] = fr[0] * dw[0] + fr[1] * dw[5] + fr[2] * dw[10] + fr[3] * dw[15] + fr[4] * dw[20];
+    for (int k = 1; k < 4; ++k) cr[k] = fr[k] * dw[static_cast<std::size_t>(6 * k)] + fr[4] * dw[static_cast<std::size_t>(20 + k)];
+    cr[4] = fr[4] * dw[24];
+  }
+  return c;
+}
+
 }  // namespace
 
 void assemble_first_order_jacobian(const FlowGeometry& g, const ResidualParams& params,
@@ -101,8 +116,8 @@ void assemble_first_order_jacobian(const FlowGeometry& g, const ResidualParams& 
     }
     Block& bl = jac.edge_left[e];
     Block& br = jac.edge_right[e];
-    bl = block_multiply(fl, dw[i]);
-    br = block_multiply(fr, dw[j]);
+    bl = multiply_primitive_jacobian(fl, dw[i]);
+    br = multiply_primitive_jacobian(fr, dw[j]);
     Block& di = jac.diagonal[i];
     Block& dj = jac.diagonal[j];
     for (int k = 0; k < 25; ++k) {

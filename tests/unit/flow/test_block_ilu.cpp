@@ -2,16 +2,20 @@
 // equals A on A's pattern (the defining property of ILU(0), Saad §10.3), to 1e-12 relative
 // (5×5 products of O(1) blocks, a few hundred operations per entry, then a dense inverse of a
 // well-conditioned matrix), and differs from A outside it (the dropped fill). The rows of
-// symmetry components are unit rows, as in the point-implicit sweeps.
+// symmetry components are unit rows, as in the point-implicit sweeps. In the 2-D mode the
+// factors are 4×4 blocks (the span row left out) and solve like the 5×5 ones.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "flow/block_ilu.hpp"
 #include "flow/jacobian.hpp"
+#include "flow/two_dimensional.hpp"
 #include "flow_test_support.hpp"
+#include "grids/io/extrude_2d.hpp"
 
 namespace rmdo::flow {
 namespace {
@@ -101,6 +105,132 @@ TEST(BlockIlu0, FactorProductEqualsTheOperatorOnItsPattern) {
   EXPECT_GT(checked, 25 * op.geom.n_owned);
   // Not the exact inverse: fill outside the pattern was dropped.
   EXPECT_GT((m - a).cwiseAbs().maxCoeff(), 1e-8 * scale);
+}
+
+// The 2-D mode's operator: a perturbed, mixed n×n grid of the unit square (farfield all round)
+// extruded to one layer and folded (flow/two_dimensional.hpp), a planar state (v ≡ 0), V/Δt on
+// the diagonal and the strong span row ρv = 0 at every node.
+struct PlanarOperator {
+  TwoDimensionalGeometry folded;
+  BlockJacobian jac;
+  std::vector<Block> diag;
+};
+
+PlanarOperator make_planar_operator(int n) {
+  grids::io::Mesh2D g;
+  std::mt19937 rng(2024);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double h = 1.0 / n;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      const bool interior = i > 0 && i < n && j > 0 && j < n;
+      g.coords.push_back({i * h + (interior ? 0.2 * h * u(rng) : 0.0), j * h + (interior ? 0.2 * h * u(rng) : 0.0)});
+    }
+  const auto id = [n](int i, int j) { return static_cast<Index>(j * (n + 1) + i); };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+      if ((i + j) % 2 == 0) {
+        g.quads.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
+      } else {
+        g.tris.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+        g.tris.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+      }
+  for (int i = 0; i < n; ++i) {
+    g.edges.push_back({id(i, 0), id(i + 1, 0)});
+    g.edges.push_back({id(n, i), id(n, i + 1)});
+    g.edges.push_back({id(i + 1, n), id(i, n)});
+    g.edges.push_back({id(0, i + 1), id(0, i)});
+  }
+  g.edge_tags.assign(g.edges.size(), 1);
+  g.patches.push_back({1, 5000, "farfield"});
+  PlanarOperator op;
+  op.folded = fold_two_dimensional(build_flow_geometry(grids::io::extrude_2d(g, {1.0})));
+  const FlowGeometry& geom = op.folded.geometry;
+  ResidualParams rp;
+  rp.freestream = {0.7, 2.0, 0.0};
+  const auto w0 = rp.freestream.primitive(rp.gas);
+  std::vector<double> q;
+  for (const auto& x : geom.coords) {
+    Prim<double> w = w0;
+    w.rho *= 1.0 + 0.05 * std::sin(1.3 * x[0] - 0.4 * x[2]);
+    w.u[0] += 0.05 * std::cos(0.3 * x[2] + 2.0 * x[0]);
+    w.u[1] = 0.0;
+    w.u[2] += 0.05 * std::cos(0.8 * x[0] + 1.1 * x[2]);
+    w.p *= 1.0 + 0.05 * std::cos(1.9 * x[0] + 1.4 * x[2]);
+    const auto c = to_conservative(w, rp.gas);
+    q.insert(q.end(), c.begin(), c.end());
+  }
+  assemble_first_order_jacobian(geom, rp, q, op.jac);
+  op.diag.resize(static_cast<std::size_t>(geom.n_owned));
+  for (Index i = 0; i < geom.n_owned; ++i) {
+    Block d = op.jac.diagonal[i];
+    for (int k = 0; k < 5; ++k) d[6 * k] += 2.0 * geom.metrics.dual_volumes[i];
+    for (int a = 0; a < 3; ++a)
+      if (geom.symmetry_mask[i] & (1u << a))
+        for (int c = 0; c < 5; ++c) d[5 * (1 + a) + c] = c == 1 + a ? 1.0 : 0.0;
+    op.diag[i] = d;
+  }
+  return op;
+}
+
+double max_abs_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  double d = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) d = std::max(d, std::abs(a[k] - b[k]));
+  return d;
+}
+
+TEST(BlockIlu0, TwoDimensionalModeSolvesWithFourByFourBlocksAsWithFiveByFive) {
+  const auto op = make_planar_operator(6);
+  const FlowGeometry& geom = op.folded.geometry;
+  BlockIlu0 reduced(geom), full(geom, false);
+  reduced.factor(op.jac, op.diag);
+  full.factor(op.jac, op.diag);
+  ASSERT_EQ(reduced.reduced_component(), 1 + op.folded.span_axis);  // the span momentum row
+  ASSERT_EQ(full.reduced_component(), -1);
+  EXPECT_LT(reduced.value_bytes(), full.value_bytes());
+  const auto n = static_cast<std::size_t>(5 * geom.n_owned);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> b(n);
+  for (double& v : b) v = u(rng);  // the span entries too: z keeps them (unit rows)
+  std::vector<double> zr(n), zf(n), tr(n), tf(n);
+  reduced.solve(b, zr);
+  full.solve(b, zf);
+  reduced.solve_transposed(b, tr);
+  full.solve_transposed(b, tf);
+  double scale = 0.0;
+  for (double v : zf) scale = std::max(scale, std::abs(v));
+  ASSERT_GT(scale, 1e-3);
+  // The 4×4 path performs the 5×5 one's operations less those with an exact zero factor (the
+  // span column is zero): the same values; 1e-14 allows a reordered rounding, none expected.
+  EXPECT_LE(max_abs_difference(zr, zf), 1e-14 * scale);
+  EXPECT_LE(max_abs_difference(tr, tf), 1e-14 * scale);
+  for (Index i = 0; i < geom.n_owned; ++i) {
+    const auto s = static_cast<std::size_t>(5 * i + 1 + op.folded.span_axis);
+    EXPECT_EQ(zr[s], b[s]);
+    EXPECT_EQ(tr[s], b[s]);
+  }
+}
+
+TEST(BlockIlu0, FallsBackToFiveByFiveWhenTheSpanColumnCouples) {
+  auto op = make_planar_operator(4);
+  const FlowGeometry& geom = op.folded.geometry;
+  const int s = 1 + op.folded.span_axis;
+  op.jac.edge_right[3][5 * 0 + s] = 0.25;  // the mass row now depends on the span momentum
+  BlockIlu0 reduced(geom), full(geom, false);
+  reduced.factor(op.jac, op.diag);
+  full.factor(op.jac, op.diag);
+  EXPECT_EQ(reduced.reduced_component(), -1);
+  const auto n = static_cast<std::size_t>(5 * geom.n_owned);
+  std::vector<double> b(n, 0.3), zr(n), zf(n);
+  for (std::size_t k = 0; k < n; k += 3) b[k] = -0.7;
+  reduced.solve(b, zr);
+  full.solve(b, zf);
+  EXPECT_EQ(max_abs_difference(zr, zf), 0.0);  // the same code path
+  // A factorisation without the coupling reduces again (the check is made per factor()).
+  op.jac.edge_right[3][5 * 0 + s] = 0.0;
+  reduced.factor(op.jac, op.diag);
+  EXPECT_EQ(reduced.reduced_component(), s);
 }
 
 }  // namespace
