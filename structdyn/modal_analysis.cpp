@@ -58,6 +58,9 @@ std::vector<Mode> modal_analysis(const BeamModel& model, const BeamState& equili
   b.bottomLeftCorner(n, n) = Eigen::MatrixXd::Identity(n, n) + sigma * b.topLeftCorner(n, n);
   b.bottomRightCorner(n, n) = sigma * b.topRightCorner(n, n);
   const Eigen::EigenSolver<Eigen::MatrixXd> es(b, true);
+  // EigenSolver::eigenvectors() assembles the whole complex matrix from the real Schur vectors
+  // on every call: form it once (calling it per entry made this O(n⁴)).
+  const Eigen::MatrixXcd vectors = es.eigenvectors();
   const Vec3<double> axis = model.definition().root_frame.col(0);
   const double omega_hub = frame.omega.norm();
   const Vec3<double> flap_dir = omega_hub > 0.0 ? Vec3<double>(frame.omega / omega_hub)
@@ -73,7 +76,7 @@ std::vector<Mode> modal_analysis(const BeamModel& model, const BeamState& equili
     if (sigma != 0.0 && std::abs(lam) < 1e-6 * std::abs(sigma)) continue;  // zero-frequency (rigid) root
     // Eigenvectors of A⁻¹ are those of A, [x; λx]: the displacement part is the upper half.
     Eigen::VectorXcd phi = Eigen::VectorXcd::Zero(n_full);
-    for (int i = 0; i < n; ++i) phi(keep[static_cast<std::size_t>(i)]) = es.eigenvectors()(i, k);
+    for (int i = 0; i < n; ++i) phi(keep[static_cast<std::size_t>(i)]) = vectors(i, k);
     const Eigen::VectorXcd mphi = full.mass.cast<std::complex<double>>() * phi;
     double e[4] = {0.0, 0.0, 0.0, 0.0};  // flap, lag, torsion, axial
     // A joint's share goes to its own kind (flap hinge: flap, lag hinge: lag, pitch: torsion).
