@@ -26,13 +26,17 @@ Blk<N> multiply(const Blk<N>& a, const Blk<N>& b) {
   return c;
 }
 
+// c −= a b, accumulated in a local copy of c: a, b and c are distinct blocks of one vector, and
+// without the copy the compiler must assume that each store to c may change a or b.
 template <int N>
 void multiply_subtract(const Blk<N>& a, const Blk<N>& b, Blk<N>& c) {
+  Blk<N> acc = c;
   for (int r = 0; r < N; ++r)
     for (int k = 0; k < N; ++k) {
       const double ark = a[N * r + k];
-      for (int j = 0; j < N; ++j) c[N * r + j] -= ark * b[N * k + j];
+      for (int j = 0; j < N; ++j) acc[N * r + j] -= ark * b[N * k + j];
     }
+  c = acc;
 }
 
 template <int N>

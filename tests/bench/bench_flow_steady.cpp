@@ -10,7 +10,9 @@
 // --newton-cfl-max, --jacobian-refresh, --newton-jacobian-refresh, --jacobian analytic|dual for
 // the solver's first-order Roe blocks), --kernels 0 (solve only: its
 // peak memory), --verbose 1 (one line per iteration), --two-d 1 (the 2-D mode of
-// flow/two_dimensional.hpp: the extruded NACA mesh folded onto its 2-D points), and --case wing3d --mesh <wing3d_50k.su2>
+// flow/two_dimensional.hpp: the extruded NACA mesh folded onto its 2-D points; --reduced 0 keeps
+// its ILU(0) and first-order products on 5×5 blocks instead of 4×4, for before/after runs),
+// --linear-tolerance (of the start-up GMRES, 0.1), and --case wing3d --mesh <wing3d_50k.su2>
 // for the 3-D peer mesh of ../shared/peers/wing3d (ONERA M6 planform, M 0.84, α 3.06°; gunzip it
 // outside the repository first). The kernel table splits one iteration into its parts (node
 // gradients, time step, first-order Jacobian by the analytic Roe blocks and by the Dual<10>
@@ -51,9 +53,10 @@ int main(int argc, char** argv) {
   std::string mesh_path = std::string(RMDO_SHARED_DIR) + "/peers/su2/qs_naca0012/mesh_NACA0012_inv.su2";
   double orders = 10.0;
   int repeats = 20;
-  bool ilu = false, verbose = false, kernels = true, wing = false, dual_jacobian = false, two_d = false;
+  bool ilu = false, verbose = false, kernels = true, wing = false, dual_jacobian = false, two_d = false,
+       reduced = true;
   int linear_iterations = 0, ramp = 100, gmres_iterations = 30, refresh = 1, newton_refresh = 1;
-  double cfl_max = 200.0, switch_orders = 1.0, newton_cfl_max = 1e8;
+  double cfl_max = 200.0, switch_orders = 1.0, newton_cfl_max = 1e8, linear_tolerance = 0.1;
   for (int a = 1; a + 1 < argc; a += 2) {
     const std::string k = argv[a];
     if (k == "--mesh") mesh_path = argv[a + 1];
@@ -73,6 +76,8 @@ int main(int argc, char** argv) {
     if (k == "--verbose") verbose = std::atoi(argv[a + 1]) != 0;
     if (k == "--jacobian") dual_jacobian = std::string(argv[a + 1]) == "dual";
     if (k == "--two-d") two_d = std::atoi(argv[a + 1]) != 0;
+    if (k == "--reduced") reduced = std::atoi(argv[a + 1]) != 0;
+    if (k == "--linear-tolerance") linear_tolerance = std::atof(argv[a + 1]);
   }
   if (!std::filesystem::exists(mesh_path)) {
     std::printf("mesh %s not found: nothing to measure\n", mesh_path.c_str());
@@ -112,6 +117,8 @@ int main(int argc, char** argv) {
   sp.flux_jacobian = dual_jacobian ? FluxJacobian::dual : FluxJacobian::analytic;
   sp.preconditioner = ilu ? SolverParams::Preconditioner::ilu0 : SolverParams::Preconditioner::sweeps;
   sp.linear_iterations = linear_iterations;
+  sp.linear_tolerance = linear_tolerance;
+  sp.reduced_blocks = reduced;
   sp.newton.enabled = true;
   sp.newton.switch_orders = switch_orders;
   sp.newton.gmres_max_iterations = gmres_iterations;
@@ -121,6 +128,7 @@ int main(int argc, char** argv) {
 
   double us_residual = 0.0, us_jvp = 0.0, us_pi = 0.0, us_jac = 0.0, us_jac_dual = 0.0, us_grad = 0.0,
          us_dt = 0.0, us_ilu_factor = 0.0, us_ilu_solve = 0.0;
+  int ilu_reduced = -1;  // the ILU(0)'s left-out component (2-D mode: 4×4 blocks), −1: 5×5
   if (kernels) {
     // A developed state to time the kernels on: 100 point-implicit iterations.
     SolverParams warm = sp;
@@ -170,10 +178,11 @@ int main(int argc, char** argv) {
         if (geom.symmetry_mask[i] & (1u << a))
           for (int c = 0; c < 5; ++c) diag[i][5 * (1 + a) + c] = c == 1 + a ? 1.0 : 0.0;
     }
-    BlockIlu0 ilu(geom);
+    BlockIlu0 ilu(geom, reduced);
     t0 = cpu_seconds();
     for (int k = 0; k < repeats; ++k) ilu.factor(jac, diag);
     us_ilu_factor = 1e6 * (cpu_seconds() - t0) / (repeats * n);
+    ilu_reduced = ilu.reduced_component();
     std::vector<double> z(q.size());
     t0 = cpu_seconds();
     for (int k = 0; k < repeats; ++k) ilu.solve(r, z);
@@ -214,7 +223,8 @@ int main(int argc, char** argv) {
               us_jac_dual);
   std::printf("  node gradients             %8.3f us/node (part of the residual)\n", us_grad);
   std::printf("  spectral radius (time step)%8.3f us/node\n", us_dt);
-  std::printf("  ILU(0) factorisation       %8.3f us/node\n", us_ilu_factor);
+  std::printf("  ILU(0) factorisation       %8.3f us/node (%s blocks)\n", us_ilu_factor,
+              ilu_reduced > 0 ? "4x4" : "5x5");
   std::printf("  ILU(0) solve               %8.3f us/node\n", us_ilu_solve);
   std::printf("Newton-Krylov to %.1f orders: %s after %d iterations (%d Newton, %d GMRES), %.2f s CPU, "
               "%.3f us/node/iteration, orders %.2f\n",
