@@ -122,7 +122,8 @@ void turn_joint_rigidly(const BeamModel& m, BasicBeamState<S>& st, int k, const 
 /// part, so a complex start is the complex image of the real one.
 template <class S>
 void solve_static_scalar(const BeamModel& m, BasicBeamState<S>& st, const FrameMotion& frame, const VectorX<S>& loads,
-                         const VectorX<S>& neutral, int load_steps, int command_joint, bool prescribed) {
+                         const VectorX<S>& neutral, int load_steps, int command_joint, bool prescribed,
+                         const VectorX<S>& from = VectorX<S>()) {
   const int nh = m.n_hinges();
   const double length_scale = std::max(1.0, m.definition().length);
   // The joint that carries the pitch command goes to its command first, the blade turned with
@@ -130,10 +131,15 @@ void solve_static_scalar(const BeamModel& m, BasicBeamState<S>& st, const FrameM
   // step instead (the held-joint solve keeps it at zero, the released one turns it by the whole
   // command, ~0.27 rad at C8534's θ₀ + θ₁c) kinked the root element and the released Newton
   // diverged under a forward-flight Δf (|r| 1.5e4 -> 4e6 -> 2e9; test RotorStaticStartForward.*).
-  if (command_joint >= 0) turn_joint_rigidly(m, st, command_joint, neutral(command_joint));
+  // `from` (a later pass): the blade is already stressed and turned; the loads go from `from`
+  // to `loads` in `load_steps` steps instead of from zero.
+  const bool continued = from.size() > 0;
+  if (command_joint >= 0 && !continued) turn_joint_rigidly(m, st, command_joint, neutral(command_joint));
   const int held = prescribed ? command_joint : -1;
   auto newton = [&](double lambda, bool locked) {
-    const VectorX<S> f = loads.size() ? VectorX<S>(lambda * loads) : VectorX<S>();
+    const VectorX<S> f = !loads.size() ? VectorX<S>()
+                         : continued   ? VectorX<S>(from + lambda * (loads - from))
+                                       : VectorX<S>(lambda * loads);
     for (int it = 1; it <= 40; ++it) {
       VectorX<S> r = m.residual(st, frame, f, neutral);
       Eigen::MatrixXd kt = m.jacobians(value_state(st), frame, {true, false, false}).stiffness;
@@ -157,7 +163,7 @@ void solve_static_scalar(const BeamModel& m, BasicBeamState<S>& st, const FrameM
   // the blade's tension, whose geometric stiffness the tangent needs before the airloads come
   // (a lifting blade's first Newton step from the unstressed reference state, with a quarter of
   // its lift, bent the cantilever 0.83 m and diverged; test RotorStaticStartLift.*).
-  if (nh > 0) newton(0.0, true);
+  if (nh > 0 && !continued) newton(0.0, true);
   for (int k = 1; k <= load_steps; ++k) newton(static_cast<double>(k) / load_steps, false);
 }
 
@@ -281,25 +287,86 @@ RotorAnalysis<Scalar>::RotorAnalysis(const RotorDefinition& rotor, const Control
                                   << max_inflow_iterations << " iterations (last |F(C_T) - C_T| = " << std::abs(g_last)
                                   << ")");
   };
+  // (ii) blade states <-> airloads. Plain substitution (each pass the loads of the last
+  // states) diverged in forward flight at high collective (C8534, θ₀ ≳ 16° with the tiny
+  // grid's Δf, ≳ 17.8° without: blade loads growing pass by pass until a static Newton failed,
+  // the lag and flap of the blades at ψ = 0° and 90° feeding each other through the airloads),
+  // so the loads are under-relaxed per blade with Aitken's factor (Irons–Tuck; as in
+  // partitioned fluid–structure codes): f ← f + ω_k r_k, r_k = F(state_k) − f, ω_k = −ω_{k−1}
+  // r_{k−1}·(r_k − r_{k−1}) / |r_k − r_{k−1}|², clipped to [0.05, 1], ω_1 = 1; ω from the value
+  // parts (S.34: every part follows the same linear update). A pass's static solve goes from
+  // the last loads to the new ones, in 1, 4, 16 or 64 load steps (the first that converges).
+  // Where even that fails (no static equilibrium near: without Δf, the advancing blade at
+  // θ₀ ≥ 18.5° lags by > 0.4 rad and flaps by > 0.26 rad in a few passes, its kinematic pitch
+  // growing with them, a limit point of the static problem that the lag damper and the flap
+  // rate keep the marching blade away from), the start is the static equilibrium under a
+  // fraction of the airloads (load factor 1/2, 1/4, ..., 0: centrifugal alone), and the march
+  // takes the blades from there to the periodic response (start_load_factor()).
   const double length_scale = std::max(1.0, model_->definition().length);
-  for (int pass = 0; pass < std::max(1, init_passes); ++pass) {
-    // The first pass starts from the reference state (no pitch yet, no thrust): free stream.
-    if (pass > 0) settle_inflow();
-    const aero::InflowField<Scalar> field = field_now();
-    double change = 0.0;  // value part of the largest node or joint move of this pass
-    for (int b = 0; b < nb; ++b) {
-      auto& st = start[static_cast<std::size_t>(b)];
-      const BeamState before = value_state(st);
-      const VectorX<Scalar> f = blade_loads(b, st, 0.0, field, nullptr, nullptr, nullptr);
-      solve_static_scalar<Scalar>(*model_, st, frame_, f, hinge_neutral(b, 0.0), pass == 0 ? 4 : 1, pitch_hinge_,
-                                  rotor.pitch_link == PitchLink::rigid);
-      const BeamState after = value_state(st);
-      for (std::size_t i = 0; i < after.x.size(); ++i)
-        change = std::max(change, (after.x[i] - before.x[i]).template lpNorm<Eigen::Infinity>() / length_scale);
-      for (std::size_t j = 0; j < after.hinge_angle.size(); ++j)
-        change = std::max(change, std::abs(after.hinge_angle[j] - before.hinge_angle[j]));
+  const bool rigid_link = rotor.pitch_link == PitchLink::rigid;
+  const std::vector<BasicBeamState<Scalar>> reference = start;
+  auto run_passes = [&](double factor) {
+    start = reference;
+    ct = Scalar(0.0);
+    loads = aero::InflowLoads<Scalar>();
+    have_loads = false;
+    std::vector<VectorX<Scalar>> carried(static_cast<std::size_t>(nb));   // the loads of each blade's last solve
+    std::vector<Eigen::VectorXd> residual(static_cast<std::size_t>(nb));  // value part of F(state) − carried
+    std::vector<double> relax(static_cast<std::size_t>(nb), 1.0);
+    for (int pass = 0; pass < std::max(1, init_passes); ++pass) {
+      // The first pass starts from the reference state (no pitch yet, no thrust): free stream.
+      if (pass > 0) settle_inflow();
+      const aero::InflowField<Scalar> field = field_now();
+      double change = 0.0;  // value part of the largest node or joint move of this pass
+      for (int b = 0; b < nb; ++b) {
+        const auto ub = static_cast<std::size_t>(b);
+        auto& st = start[ub];
+        const BeamState before = value_state(st);
+        const VectorX<Scalar> f_state = VectorX<Scalar>(factor * blade_loads(b, st, 0.0, field, nullptr, nullptr, nullptr));
+        if (pass == 0) {
+          carried[ub] = f_state;
+          solve_static_scalar<Scalar>(*model_, st, frame_, f_state, hinge_neutral(b, 0.0), 4, pitch_hinge_, rigid_link);
+        } else {
+          const VectorX<Scalar> r = f_state - carried[ub];
+          const Eigen::VectorXd rv = value_part(r);
+          if (pass > 1) {
+            const Eigen::VectorXd dr = rv - residual[ub];
+            const double dd = dr.squaredNorm();
+            if (dd > 0.0) relax[ub] = std::clamp(-relax[ub] * residual[ub].dot(dr) / dd, 0.05, 1.0);
+          }
+          residual[ub] = rv;
+          const VectorX<Scalar> previous = carried[ub];
+          carried[ub] = previous + relax[ub] * r;
+          const BasicBeamState<Scalar> saved = st;
+          for (int steps = 1;; steps *= 4) {
+            try {
+              solve_static_scalar<Scalar>(*model_, st, frame_, carried[ub], hinge_neutral(b, 0.0), steps, pitch_hinge_,
+                                          rigid_link, previous);
+              break;
+            } catch (const AnalysisError&) {
+              if (steps >= 64) throw;
+              st = saved;
+            }
+          }
+        }
+        const BeamState after = value_state(st);
+        for (std::size_t i = 0; i < after.x.size(); ++i)
+          change = std::max(change, (after.x[i] - before.x[i]).template lpNorm<Eigen::Infinity>() / length_scale);
+        for (std::size_t j = 0; j < after.hinge_angle.size(); ++j)
+          change = std::max(change, std::abs(after.hinge_angle[j] - before.hinge_angle[j]));
+      }
+      if (pass > 0 && change <= 1e-11) break;  // the static solves' own tolerance is 1e-10 (relative)
     }
-    if (pass > 0 && change <= 1e-11) break;  // the static solves' own tolerance is 1e-10 (relative)
+  };
+  for (double factor = 1.0;; factor *= 0.5) {
+    if (factor < 0.1) factor = 0.0;  // after 1, 1/2, 1/4, 1/8: centrifugal alone
+    try {
+      run_passes(factor);
+      start_load_factor_ = factor;
+      break;
+    } catch (const AnalysisError&) {
+      if (factor == 0.0) throw;
+    }
   }
   settle_inflow();
   ct_lagged_ = ct;

@@ -145,6 +145,10 @@ class RotorAnalysis {
   int steps_taken() const { return steps_; }
   /// Hub loads of the committed state (and the loads it carried).
   const HubLoads<Scalar>& hub_loads() const { return hub_; }
+  /// The fraction of the airloads the start is in static equilibrium under: 1, or 1/2, 1/4,
+  /// 1/8 or 0 where the static problem under the full airloads has no equilibrium that the
+  /// start's passes reach (forward flight at high collective; the constructor's comment).
+  double start_load_factor() const { return start_load_factor_; }
   /// Blade 0 outputs (value part).
   BladeSnapshot snapshot() const;
   const BeamModel& blade_model() const { return *model_; }
@@ -224,6 +228,7 @@ class RotorAnalysis {
   int last_iterations_ = 0;
   Scalar lambda0_ = 0.0;   ///< mean induced + free inflow
   Scalar ct_lagged_ = 0.0;
+  double start_load_factor_ = 1.0;
   aero::InflowField<Scalar> pitt_peters_;  ///< Pitt–Peters state (λ_f, λ₀, λ_s, λ_c)
   aero::InflowLoads<Scalar> inflow_loads_;
   HubLoads<Scalar> hub_;

@@ -122,5 +122,38 @@ TEST(RotorStaticStartForward, MarchFollowsTheStartUnderTheTable) {
   }
 }
 
+// The third trim of the tiny forward loose coupling starts near iteration 1's controls
+// (θ₀ 18.92°, θ₁c 1.60°, θ₁s −9.82°); there, and for the CA alone from θ₀ ≈ 17.8° (16° with
+// these cyclics), the start's plain substitution blade states <-> airloads diverged: blade loads
+// growing pass by pass until the static Newton failed at load factor 1 (a pass > 0). With the
+// Aitken-relaxed passes the start under the table converges at the full airloads; without the
+// table the advancing blade has no static equilibrium near from θ₀ 18.5° on (lag > 0.4 rad)
+// and the start takes half the airloads. Either way the march then runs a revolution.
+TEST(RotorStaticStartForward, HighCollectiveOfTheThirdTrimStartsAndMarches) {
+  for (const bool with_delta : {true, false}) {
+    const RotorDefinition rotor = c8534_tiny_ca(with_delta);
+    for (const double theta0 : {16.0, 18.92, 20.0}) {
+      const Controls<double> c{theta0 * deg, 1.60 * deg, -9.82 * deg};
+      std::unique_ptr<RotorAnalysis<double>> ra;
+      ASSERT_NO_THROW(ra = std::make_unique<RotorAnalysis<double>>(rotor, c))
+          << "theta0 " << theta0 << " table " << with_delta;
+      // With the table every one of these starts is at the full airloads (measured: 34 passes
+      // at 16°); without, 16° is (measured C_T 0.01165) and 18.92°, 20° take 1/2.
+      if (with_delta || theta0 < 17.0)
+        EXPECT_EQ(ra->start_load_factor(), 1.0) << "theta0 " << theta0 << " table " << with_delta;
+      else
+        EXPECT_GE(ra->start_load_factor(), 0.25) << "theta0 " << theta0;
+      EXPECT_GT(ra->hub_loads().ct, 0.0) << "theta0 " << theta0 << " table " << with_delta;
+      if (theta0 != 18.92) continue;
+      // The march from the start: one revolution, the lifting rotor's thrust stays positive and finite.
+      for (int k = 0; k < rotor.steps_per_rev; ++k) {
+        ASSERT_NO_THROW(ra->step()) << "table " << with_delta << " step " << k;
+        ASSERT_TRUE(std::isfinite(ra->hub_loads().ct)) << "table " << with_delta << " step " << k;
+      }
+      EXPECT_GT(ra->hub_loads().ct, 0.0) << "table " << with_delta;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace rmdo::structdyn
