@@ -5,8 +5,9 @@
 // through the reference-grid elasticity transpose; Euler, laminar and RANS-SA) plus the
 // surface sensitivity field (sensitivity.vtu). Writes summary.json (rotormdo.summary/1 plus an
 // "adjoint" object) and prints progress. Under mpirun the grid is partitioned as `rotormdo
-// flow` partitions it and the Euler primal, the Newton polish and the adjoint run distributed
-// (flow/adjoint/README.md); viscous runs and the shape gradients need one rank.
+// flow` partitions it and the Euler primal, the Newton polish, the adjoint and the shape
+// gradients (grid sensitivities, the elasticity transpose) run distributed
+// (flow/adjoint/README.md); viscous runs need one rank.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -68,10 +69,13 @@ double log10_or_floor(double v) { return v > 0.0 ? std::log10(v) : -99.0; }
 
 /// sensitivity.vtu: per function the grid sensitivity x̄_f = ∂f/∂X + ψᵀ∂R/∂X (vector) and, on
 /// the moving surface, its component along the outward unit normal (positive: moving the
-/// surface outward raises f).
-void write_sensitivity_vtu(const fs::path& path, const grids::Mesh& mesh, const flow::FlowGeometry& g,
-                           const grids::shape::ShapeParameterisation& shape,
-                           const std::vector<adj::OutputFunction>& functions, const adj::ShapeGradients& sg) {
+/// surface outward raises f). On several ranks one piece per rank (sensitivity_<rank>.vtu,
+/// ghosts carrying their owners' values) and sensitivity.pvtu; returns the file name written.
+std::string write_sensitivity_vtu(const fs::path& dir, const grids::DistributedMesh& dm, const flow::FlowGeometry& g,
+                                  const grids::shape::ShapeParameterisation& shape,
+                                  const std::vector<adj::OutputFunction>& functions, const adj::ShapeGradients& sg,
+                                  const Communicator& comm) {
+  const grids::Mesh& mesh = dm.local;
   const auto n = static_cast<std::size_t>(mesh.n_nodes());
   std::vector<std::array<double, 3>> normal(n, {0.0, 0.0, 0.0});
   std::vector<std::uint8_t> on_surface(n, 0);
@@ -88,12 +92,27 @@ void write_sensitivity_vtu(const fs::path& path, const grids::Mesh& mesh, const 
       if (len > 0.0)
         for (int c = 0; c < 3; ++c) scalars[f][i] += sg.sensitivity[f][3 * i + c] * a[c] / len;
     }
+    // The wall normals are the owned nodes' (boundary entries): ghosts take their owners' values.
+    if (comm.size() > 1) grids::halo_exchange(comm, dm, scalars[f], 1);
     fields.push_back({"d" + functions[f].name + "_dX", 3, sg.sensitivity[f]});
     fields.push_back({"d" + functions[f].name + "_dn", 1, scalars[f]});
   }
   grids::io::VtuOptions opt;
   opt.include_boundary_faces = true;
-  grids::io::write_vtu(mesh, path, fields, opt);
+  if (comm.size() == 1) {
+    grids::io::write_vtu(mesh, dir / "sensitivity.vtu", fields, opt);
+    return "sensitivity.vtu";
+  }
+  grids::io::write_vtu(mesh, dir / ("sensitivity_" + std::to_string(comm.rank()) + ".vtu"), fields, opt);
+  comm.barrier();
+  if (comm.is_root()) {
+    std::vector<std::string> pieces;
+    for (int r = 0; r < comm.size(); ++r) pieces.push_back("sensitivity_" + std::to_string(r) + ".vtu");
+    std::vector<grids::io::FieldInfo> info;
+    for (const auto& fld : fields) info.push_back({fld.name, fld.n_components});
+    grids::io::write_pvtu(dir / "sensitivity.pvtu", pieces, info);
+  }
+  return "sensitivity.pvtu";
 }
 
 /// The case's [[adjoint.function]] entries (adjoint_function_records.hpp).
@@ -144,11 +163,6 @@ void run_adjoint(const AdjointArgs& args, ExitStatus& status) {
   const bool viscous = c.residual.viscous.enabled;  // laminar and RANS-SA: one rank
   const bool rans = c.turbulence.has_value();
   const auto shape_spec = grids::shape::read_shape_spec(cfg);
-  RMDO_CHECK(!shape_spec || comm.size() == 1, InputError,
-             cfg.source_name() << ": [shape] type = '" << cfg.get<std::string>("shape.type") << "' with "
-                               << comm.size()
-                               << " ranks: the shape gradients (grid sensitivities and the elasticity "
-                                  "transpose) run on one rank; run without mpirun");
 
   // Partitioned as `rotormdo flow` partitions it (on one rank the local grid is the grid).
   const flow::DistributedFlowGrid grid = flow::distribute_flow_grid(c, comm);
@@ -169,7 +183,7 @@ void run_adjoint(const AdjointArgs& args, ExitStatus& status) {
   std::vector<int> shape_vars;
   if (shape_spec) {
     try {
-      shape.emplace(mesh, *shape_spec);
+      shape.emplace(comm, grid.dm, *shape_spec);  // sections found on the whole surface
     } catch (const InputError& e) {
       RMDO_THROW(InputError, cfg.source_name() << ": [shape]: " << e.what());
     }
@@ -177,7 +191,7 @@ void run_adjoint(const AdjointArgs& args, ExitStatus& status) {
     grids::deformation::DeformationSolverParams dp;
     dp.gmres.relative_tolerance = cfg.get<double>("shape.elasticity_tolerance");
     dp.gmres.max_iterations = 20000;
-    chain.emplace(mesh, *shape, dp);
+    chain.emplace(comm, grid.dm, *shape, dp);  // the parallel elasticity system (owned rows)
   }
   if (root) fs::create_directories(c.output_dir);
   comm.barrier();
@@ -324,16 +338,18 @@ void run_adjoint(const AdjointArgs& args, ExitStatus& status) {
     const auto design = grids::shape::reference_design(*shape);
     const auto sg =
         viscous ? adj::viscous_shape_gradients(mesh, ctx, q, turb.get(), functions, res.adjoints, *chain, design)
-                : adj::shape_gradients(mesh, ctx, q, functions, res.adjoints, *chain, design);
+                : adj::shape_gradients(mesh, ctx, q, functions, res.adjoints, *chain, design, parallel);
     for (std::size_t k = 0; k < functions.size(); ++k)
       for (const int v : shape_vars) {
         const auto& name = shape->names()[static_cast<std::size_t>(v)];
         summary.gradient[functions[k].name][name] = sg.gradient[k][static_cast<std::size_t>(v)];
-        std::cout << functions[k].name << ": d/d" << name << " " << sg.gradient[k][static_cast<std::size_t>(v)] << "\n";
+        if (root)
+          std::cout << functions[k].name << ": d/d" << name << " " << sg.gradient[k][static_cast<std::size_t>(v)]
+                    << "\n";
       }
-    write_sensitivity_vtu(c.output_dir / "sensitivity.vtu", mesh, geometry, *shape, functions, sg);
+    const auto file = write_sensitivity_vtu(c.output_dir, grid.dm, geometry, *shape, functions, sg, comm);
     extra["shape_variables"] = shape->n_variables();
-    extra["sensitivity_file"] = "sensitivity.vtu";
+    extra["sensitivity_file"] = file;
   }
   if (viscous) {
     extra["equations"] = rans ? "rans-sa" : "laminar";

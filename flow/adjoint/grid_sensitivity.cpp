@@ -9,6 +9,7 @@
 #include "flow/adjoint/viscous_sensitivities.hpp"
 #include "flow/boundary_conditions.hpp"
 #include "flow/flow_geometry_active.hpp"
+#include "grids/halo.hpp"
 #include "grids/dual_metrics_impl.hpp"
 
 namespace rmdo::flow::adjoint {
@@ -59,7 +60,9 @@ void add_least_squares_geometry_adjoint(const FlowGeometry& g, GradientMethod me
   const Index n = g.n_nodes;
   const auto& inverses = lsq_inverses(g, method);
   std::vector<double> gh(static_cast<std::size_t>(15 * n), 0.0);
-  for (Index i = 0; i < n; ++i) {
+  // Owned nodes only: a ghost's ḡ has been added onto its owner (a ghost's stencil, hence its
+  // normal matrix, may be incomplete on this rank).
+  for (Index i = 0; i < g.n_owned; ++i) {
     const auto& m = inverses[static_cast<std::size_t>(i)];
     for (int v = 0; v < 5; ++v) {
       const double* gv = &gbar[15 * i + 3 * v];
@@ -102,10 +105,10 @@ void add_gradient_geometry_adjoint(const FlowGeometry& g, GradientMethod method,
     add_least_squares_geometry_adjoint(g, method, prim, gradients, gbar, bar);
     return;
   }
-  // Green–Gauss (Eq. F.16): ∇w_i = (Σ_e ±½(w_i + w_j) S_e + Σ_b w_i S_b) / V_i.
-  const Index n = g.n_nodes;
-  std::vector<double> gh(gbar.size());
-  for (Index i = 0; i < n; ++i) {
+  // Green–Gauss (Eq. F.16): ∇w_i = (Σ_e ±½(w_i + w_j) S_e + Σ_b w_i S_b) / V_i, on the owned
+  // nodes (partitioned: a ghost's ḡ has been added onto its owner).
+  std::vector<double> gh(gbar.size(), 0.0);
+  for (Index i = 0; i < g.n_owned; ++i) {
     const double v = g.metrics.dual_volumes[i];
     double acc = 0.0;
     for (int k = 0; k < 15; ++k) {
@@ -143,9 +146,14 @@ GeometryAdjoint GeometryAdjoint::zeros(const FlowGeometry& g) {
 
 void add_residual_geometry_adjoint(const FlowGeometry& g, const ResidualParams& params, std::span<const double> q,
                                    std::span<const double> psi, GeometryAdjoint& bar,
-                                   std::span<const double> eddy_viscosity) {
-  RMDO_CHECK(g.n_owned == g.n_nodes, InputError, "grid sensitivities run on one rank");
+                                   std::span<const double> eddy_viscosity, ParallelContext parallel) {
+  if (parallel.comm != nullptr && parallel.comm->size() == 1) parallel = {};
+  RMDO_CHECK(g.n_owned == g.n_nodes || parallel.comm != nullptr, InputError,
+             "grid sensitivities of a partitioned grid (" << g.n_nodes - g.n_owned
+                                                          << " ghost nodes) need its ParallelContext");
   const bool viscous = params.viscous.enabled;
+  RMDO_CHECK(!viscous || parallel.comm == nullptr, InputError,
+             "the viscous grid sensitivities run on one rank");
   if (viscous) {
     check_viscous_adjoint_supported(g, params, "grid sensitivities");
   } else {
@@ -159,11 +167,13 @@ void add_residual_geometry_adjoint(const FlowGeometry& g, const ResidualParams& 
   std::vector<double> r(static_cast<std::size_t>(n_eq * n));
   ResidualParams live = params;
   live.freeze_limiter = false;  // the limiter of this state, then held constant
-  compute_residual<double>(g, live, q, r, ws);
+  compute_residual<double>(g, live, q, r, ws, parallel);  // partitioned: the ghosts' ∇w from their owners
   const bool limited = second && params.reconstruction.limiter != Limiter::none;
 
-  std::vector<double> w(static_cast<std::size_t>(5 * n), 0.0);  // ψ̃: rows the fluxes reach
-  for (Index i = 0; i < n; ++i)
+  // ψ̃: the rows the fluxes reach (owned: each rank differentiates Σ_owned ψ_iᵀ R_i, and the
+  // ranks' shares sum to ψᵀR once).
+  std::vector<double> w(static_cast<std::size_t>(5 * n), 0.0);
+  for (Index i = 0; i < g.n_owned; ++i)
     for (int k = 0; k < 5; ++k)
       if (!masked(g, i, k)) w[5 * i + k] = psi[5 * i + k];
   std::vector<double> gbar(second ? static_cast<std::size_t>(15 * n) : 0, 0.0);
@@ -240,7 +250,13 @@ void add_residual_geometry_adjoint(const FlowGeometry& g, const ResidualParams& 
     for (int d = 0; d < 3; ++d) bar.boundary[ib][d] += jb.deriv(d);
   }
   if (viscous) add_viscous_flux_geometry_adjoint(g, params, ws, w, bar);
-  if (second) add_gradient_geometry_adjoint(g, params.gradient, ws.prim, ws.gradients, gbar, bar);
+  if (second) {
+    if (parallel.comm != nullptr) {  // transpose of the gradients' halo exchange
+      grids::halo_accumulate(*parallel.comm, *parallel.mesh, gbar, 15);
+      std::fill(gbar.begin() + 15 * static_cast<std::ptrdiff_t>(g.n_owned), gbar.end(), 0.0);
+    }
+    add_gradient_geometry_adjoint(g, params.gradient, ws.prim, ws.gradients, gbar, bar);
+  }
 }
 
 void add_output_geometry_gradient(const OutputFunction& f, const OutputContext& ctx, std::span<const double> q,
@@ -269,6 +285,8 @@ void add_output_geometry_gradient(const OutputFunction& f, const OutputContext& 
     const auto l = detail::wall_face_loads(prim[b.node].p, pinf, b.area, r);
     for (int k = 0; k < 6; ++k) loads[k] += l[k];
   }
+  // Partitioned: the boundary entries are the owned nodes', so the loads sum over the ranks.
+  if (ctx.comm != nullptr && ctx.comm->size() > 1) ctx.comm->all_reduce_sum(loads);
   std::array<D6, 6> ld;
   for (int k = 0; k < 6; ++k) ld[k] = D6::variable(loads[k], k);
   const auto c = detail::loads_to_coefficients(ld, ActiveFreestream<D6>::from(ctx.residual.freestream), ctx.forces);
@@ -344,6 +362,7 @@ std::vector<double> geometry_to_coordinates(const grids::Mesh& mesh, const FlowG
     const auto s = grids::detail::cross(grids::detail::sub(x[1], x[0]), grids::detail::sub(x[2], x[0]));
     D9 j(0.0);
     for (int k = 0; k < 3; ++k) {
+      if (tri[k] >= g.n_owned) continue;  // a ghost corner has no boundary entry here (its owner's)
       const auto& bb = bar.boundary[boundary_index(g, tri[k], p)];
       for (int c = 0; c < 3; ++c) j += bb[c] * (s[c] * (1.0 / 6.0));
     }
@@ -363,6 +382,7 @@ std::vector<double> geometry_to_coordinates(const grids::Mesh& mesh, const FlowG
     for (int k = 0; k < 4; ++k) {
       const auto m_next = grids::detail::midpoint(x[k], x[(k + 1) % 4]);
       const auto m_prev = grids::detail::midpoint(x[(k + 3) % 4], x[k]);
+      if (qd[k] >= g.n_owned) continue;  // a ghost corner has no boundary entry here (its owner's)
       const auto s = grids::detail::cross(grids::detail::sub(fc, x[k]), grids::detail::sub(m_prev, m_next));
       const auto& bb = bar.boundary[boundary_index(g, qd[k], p)];
       for (int c = 0; c < 3; ++c) j += bb[c] * (s[c] * 0.5);
@@ -375,11 +395,20 @@ std::vector<double> geometry_to_coordinates(const grids::Mesh& mesh, const FlowG
 
 std::vector<double> coordinate_sensitivity(const grids::Mesh& mesh, const OutputFunction& f, const OutputContext& ctx,
                                            std::span<const double> q, std::span<const double> psi,
-                                           std::span<const double> eddy_viscosity) {
+                                           std::span<const double> eddy_viscosity, ParallelContext parallel) {
+  if (parallel.comm != nullptr && parallel.comm->size() == 1) parallel = {};
   GeometryAdjoint bar = GeometryAdjoint::zeros(*ctx.geometry);
-  add_residual_geometry_adjoint(*ctx.geometry, ctx.residual, q, psi, bar, eddy_viscosity);
+  add_residual_geometry_adjoint(*ctx.geometry, ctx.residual, q, psi, bar, eddy_viscosity, parallel);
   add_output_geometry_gradient(f, ctx, q, bar, eddy_viscosity);
-  return geometry_to_coordinates(mesh, *ctx.geometry, bar);
+  auto xbar = geometry_to_coordinates(mesh, *ctx.geometry, bar);
+  if (parallel.comm != nullptr) {
+    // Each rank differentiated its own share through every local coordinate it reads: the
+    // ghosts' parts belong to their owners (summed there once), then the owners' totals go
+    // back to the ghosts so every local entry holds the global x̄.
+    grids::halo_accumulate(*parallel.comm, *parallel.mesh, xbar, 3);
+    grids::halo_exchange(*parallel.comm, *parallel.mesh, xbar, 3);
+  }
+  return xbar;
 }
 
 void residual_coordinate_tangent(const grids::Mesh& mesh, const FlowGeometry& g, const ResidualParams& params,

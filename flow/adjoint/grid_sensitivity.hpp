@@ -11,8 +11,15 @@
 ///      grids/dual_metrics (accumulate_cell in Dual<3·nodes>) and per boundary face.
 /// Never a finite difference; the forward product ∂R/∂X δX comes from the residual itself on
 /// an ActiveFlowGeometry<Dual<1>>, and both are checked against the complex residual.
-/// Serial, Euler, Green–Gauss gradients, frozen limiter (the operator the flow adjoint
-/// transposes).
+/// Euler (partitioned grids too), viscous and SA (one rank); Green–Gauss or least-squares
+/// gradients, frozen limiter (the operator the flow adjoint transposes).
+///
+/// Partitioned grids (a ParallelContext): each rank differentiates its share Σ_owned ψ_iᵀR_i
+/// (ψ̃ zero on ghosts) through every local coordinate that share reads, the ghosts' state
+/// gradients from their owners as the residual exchanges them (so their ḡ is added onto the
+/// owners before the gradient operator's transpose, which runs on the owned nodes), the force
+/// functions' loads summed over the ranks from the owned boundary entries; x̄ of a ghost is
+/// then added onto its owner, so a node shared by several ranks collects each share once.
 #include <array>
 #include <span>
 #include <vector>
@@ -37,10 +44,11 @@ struct GeometryAdjoint {
 /// Adds ψᵀ ∂R/∂(geometry) of the mean-flow residual at the state q (5 per node) to `bar`:
 /// Euler, and with params.viscous.enabled the viscous fluxes too (viscous_grid_sensitivity.hpp;
 /// `eddy_viscosity` per node, empty = laminar). InputError for what the grid sensitivities do
-/// not cover (partitioned grids, inflow/outflow patches).
+/// not cover (a partitioned grid without its `parallel` context, viscous on several ranks).
+/// Collective on parallel.comm when given.
 void add_residual_geometry_adjoint(const FlowGeometry& g, const ResidualParams& params, std::span<const double> q,
                                    std::span<const double> psi, GeometryAdjoint& bar,
-                                   std::span<const double> eddy_viscosity = {});
+                                   std::span<const double> eddy_viscosity = {}, ParallelContext parallel = {});
 
 /// λ = w_i − w_j (5 values) of edge (i, j): the adjoint weight of an edge flux scattered +F to i
 /// and −F to j; false when it vanishes (the edge adds nothing).
@@ -69,10 +77,11 @@ void add_gradient_geometry_adjoint(const FlowGeometry& g, GradientMethod method,
 std::vector<double> geometry_to_coordinates(const grids::Mesh& mesh, const FlowGeometry& g, const GeometryAdjoint& bar);
 
 /// ∂f/∂X + ψᵀ ∂R/∂X (3 per node): the grid sensitivity the grid adjoint transposes (DESIGN §3
-/// eq. 13; ψ solves Jᵀψ = −∂f/∂Qᵀ).
+/// eq. 13; ψ solves Jᵀψ = −∂f/∂Qᵀ). Partitioned (`parallel`, and ctx.comm for the loads):
+/// every local entry, ghosts included, holds the global x̄ of its node. Collective.
 std::vector<double> coordinate_sensitivity(const grids::Mesh& mesh, const OutputFunction& f, const OutputContext& ctx,
                                            std::span<const double> q, std::span<const double> psi,
-                                           std::span<const double> eddy_viscosity = {});
+                                           std::span<const double> eddy_viscosity = {}, ParallelContext parallel = {});
 
 /// ∂R/∂X δX (5 per node) by the residual on an ActiveFlowGeometry<Dual<1>> (viscous terms
 /// with the given eddy viscosity, held fixed: μ_t does not depend on X).

@@ -10,12 +10,13 @@ namespace rmdo::flow::adjoint {
 ShapeGradients shape_gradients(const grids::Mesh& mesh, const OutputContext& ctx, std::span<const double> q,
                                const std::vector<OutputFunction>& functions,
                                const std::vector<std::vector<double>>& adjoints,
-                               const grids::shape::SurfaceToVolume& chain, std::span<const double> design) {
+                               const grids::shape::SurfaceToVolume& chain, std::span<const double> design,
+                               ParallelContext parallel) {
   RMDO_CHECK(adjoints.size() == functions.size(), InputError,
              "shape gradients: " << adjoints.size() << " adjoints for " << functions.size() << " functions");
   ShapeGradients out;
   for (std::size_t f = 0; f < functions.size(); ++f) {
-    out.sensitivity.push_back(coordinate_sensitivity(mesh, functions[f], ctx, q, adjoints[f]));
+    out.sensitivity.push_back(coordinate_sensitivity(mesh, functions[f], ctx, q, adjoints[f], {}, parallel));
     out.gradient.push_back(chain.gradient(design, out.sensitivity.back()));
   }
   return out;

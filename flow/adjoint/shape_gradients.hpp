@@ -23,11 +23,14 @@ struct ShapeGradients {
 };
 
 /// Shape gradients of every function, given its adjoint ψ_f (Jᵀψ = −∂f/∂Qᵀ) at the converged
-/// state q on the grid `mesh` = X(design) (ctx.geometry built from it).
+/// state q on the grid `mesh` = X(design) (ctx.geometry built from it). Partitioned: `mesh`
+/// the local grid, `parallel` its context, `chain` the parallel SurfaceToVolume; the gradients
+/// are global on every rank, the sensitivity fields per local node. Collective.
 ShapeGradients shape_gradients(const grids::Mesh& mesh, const OutputContext& ctx, std::span<const double> q,
                                const std::vector<OutputFunction>& functions,
                                const std::vector<std::vector<double>>& adjoints,
-                               const grids::shape::SurfaceToVolume& chain, std::span<const double> design);
+                               const grids::shape::SurfaceToVolume& chain, std::span<const double> design,
+                               ParallelContext parallel = {});
 
 /// df/dD_v of every function by the tangent (one linear solve).
 std::vector<double> shape_tangent(FlowLinearSolver& solver, const grids::Mesh& mesh, const OutputContext& ctx,

@@ -21,7 +21,8 @@ double dotp(const Point& a, const Point& b) { return a[0] * b[0] + a[1] * b[1] +
 
 }  // namespace
 
-SectionShape::SectionShape(std::span<const Point> reference, SectionShapeParams params)
+SectionShape::SectionShape(std::span<const Point> reference, SectionShapeParams params,
+                           std::span<const Point> sections_from)
     : params_(std::move(params)), reference_(reference.begin(), reference.end()) {
   RMDO_CHECK(!params_.stations.empty(), InputError, "shape: at least one span station is needed");
   for (std::size_t k = 1; k < params_.stations.size(); ++k)
@@ -34,43 +35,61 @@ SectionShape::SectionShape(std::span<const Point> reference, SectionShapeParams 
   RMDO_CHECK(std::abs(dotp(a_, c_)) < 1e-12, InputError, "shape: chord_direction must be normal to span_direction");
   t_ = {c_[1] * a_[2] - c_[2] * a_[1], c_[2] * a_[0] - c_[0] * a_[2], c_[0] * a_[1] - c_[1] * a_[0]};
 
-  const std::size_t n = reference_.size();
-  frames_.resize(n);
-  std::vector<double> xc(n), zt(n);
+  // Span, chord and thickness coordinates of a point relative to the pitch-axis point.
+  const auto frame_of = [&](const Point& x, double& s, double& xc, double& zt) {
+    const Point r = {x[0] - params_.origin[0], x[1] - params_.origin[1], x[2] - params_.origin[2]};
+    s = dotp(r, a_);
+    xc = dotp(r, c_);
+    zt = dotp(r, t_);
+  };
+  // Sections of the whole surface: nodes of equal span coordinate, each with its leading and
+  // trailing edge (the extreme chordwise nodes).
+  const std::span<const Point> whole = sections_from.empty() ? std::span<const Point>(reference_) : sections_from;
+  const std::size_t nw = whole.size();
+  std::vector<double> sw(nw), xw(nw), zw(nw);
   double smin = 0.0, smax = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Point r = {reference_[i][0] - params_.origin[0], reference_[i][1] - params_.origin[1],
-                     reference_[i][2] - params_.origin[2]};
-    frames_[i].s = dotp(r, a_);
-    xc[i] = dotp(r, c_);
-    zt[i] = dotp(r, t_);
-    smin = i == 0 ? frames_[i].s : std::min(smin, frames_[i].s);
-    smax = i == 0 ? frames_[i].s : std::max(smax, frames_[i].s);
+  for (std::size_t i = 0; i < nw; ++i) {
+    frame_of(whole[i], sw[i], xw[i], zw[i]);
+    smin = i == 0 ? sw[i] : std::min(smin, sw[i]);
+    smax = i == 0 ? sw[i] : std::max(smax, sw[i]);
   }
-  // Sections: nodes of equal span coordinate.
-  std::vector<std::size_t> order(n);
+  struct Section {
+    double s_first = 0.0, s_last = 0.0;  ///< span coordinates of its first and last node
+    double xc_le = 0.0, zt_le = 0.0, zt_te = 0.0, chord = 0.0;
+  };
+  std::vector<Section> sections;
+  std::vector<std::size_t> order(nw);
   std::iota(order.begin(), order.end(), std::size_t{0});
-  std::sort(order.begin(), order.end(), [&](auto p, auto q) { return frames_[p].s < frames_[q].s; });
+  std::sort(order.begin(), order.end(), [&](auto p, auto q) { return sw[p] < sw[q]; });
   const double tol = 1e-9 * std::max(1.0, smax - smin);
-  for (std::size_t begin = 0; begin < n;) {
+  for (std::size_t begin = 0; begin < nw;) {
     std::size_t end = begin + 1;
-    while (end < n && frames_[order[end]].s - frames_[order[end - 1]].s <= tol) ++end;
+    while (end < nw && sw[order[end]] - sw[order[end - 1]] <= tol) ++end;
     std::size_t le = order[begin], te = order[begin];
     for (std::size_t k = begin; k < end; ++k) {
-      if (xc[order[k]] < xc[le]) le = order[k];
-      if (xc[order[k]] > xc[te]) te = order[k];
+      if (xw[order[k]] < xw[le]) le = order[k];
+      if (xw[order[k]] > xw[te]) te = order[k];
     }
-    const double chord = xc[te] - xc[le];
-    for (std::size_t k = begin; k < end; ++k) {
-      NodeFrame& f = frames_[order[k]];
-      if (chord > 0.0) {
-        f.chord = chord;
-        f.xi = (xc[order[k]] - xc[le]) / chord;
-        const double zchord = zt[le] + f.xi * (zt[te] - zt[le]);
-        f.side = zt[order[k]] >= zchord ? 1.0 : -1.0;
-      }
-    }
+    sections.push_back({sw[order[begin]], sw[order[end - 1]], xw[le], zw[le], zw[te], xw[te] - xw[le]});
     begin = end;
+  }
+  // Each reference node's frame in its section.
+  const std::size_t n = reference_.size();
+  frames_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    NodeFrame& f = frames_[i];
+    double xc = 0.0, zt = 0.0;
+    frame_of(reference_[i], f.s, xc, zt);
+    const auto it = std::lower_bound(sections.begin(), sections.end(), f.s,
+                                     [&](const Section& sec, double s) { return sec.s_last + tol < s; });
+    RMDO_CHECK(it != sections.end() && f.s >= it->s_first - tol, InputError,
+               "shape: surface node " << i << " (span coordinate " << f.s << ") lies in no section of the surface");
+    if (it->chord > 0.0) {
+      f.chord = it->chord;
+      f.xi = (xc - it->xc_le) / it->chord;
+      const double zchord = it->zt_le + f.xi * (it->zt_te - it->zt_le);
+      f.side = zt >= zchord ? 1.0 : -1.0;
+    }
   }
   // Station brackets (clamped outside [s_0, s_{K-1}]).
   const auto& st = params_.stations;

@@ -47,7 +47,11 @@ class SectionShape {
   /// `reference`: the surface nodes' reference positions. Sections are found by grouping the
   /// nodes of equal span coordinate (to 1e-9 of the span extent); a section's leading and
   /// trailing edges are its extreme chordwise nodes. InputError for bad parameters.
-  SectionShape(std::span<const Point> reference, SectionShapeParams params);
+  /// `sections_from` (optional): the whole surface the sections are found on, when
+  /// `reference` is only part of it (one rank's nodes of a partitioned grid); every reference
+  /// node must lie in one of its sections. Empty: the sections of `reference` itself.
+  SectionShape(std::span<const Point> reference, SectionShapeParams params,
+               std::span<const Point> sections_from = {});
 
   int n_variables() const {
     return n_twist() + (params_.thickness ? n_bump_variables() : 0) + (params_.camber ? n_bump_variables() : 0);

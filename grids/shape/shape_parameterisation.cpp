@@ -1,6 +1,7 @@
 #include "grids/shape/shape_parameterisation.hpp"
 
 #include <algorithm>
+#include <numeric>
 #include <sstream>
 
 #include "core/dual.hpp"
@@ -10,6 +11,35 @@
 namespace rmdo::grids::shape {
 
 ShapeParameterisation::ShapeParameterisation(const Mesh& mesh, ShapeSpec spec) : spec_(std::move(spec)) {
+  build(mesh, {});
+}
+
+ShapeParameterisation::ShapeParameterisation(const Communicator& comm, const DistributedMesh& dm, ShapeSpec spec)
+    : spec_(std::move(spec)) {
+  if (comm.size() == 1 || spec_.kind != ShapeKind::section) {
+    build(dm.local, {});  // the FFD lattice is fixed in space: each node's weights are its own
+    return;
+  }
+  RMDO_CHECK(!spec_.patches.empty(), InputError, "shape: no surface patch named (expected patches = [\"...\"])");
+  // The whole surface in global node order: (global id, x, y, z) of every owned surface node.
+  const auto mask = deformation::patch_node_mask(dm.local, spec_.patches);
+  std::vector<double> mine;
+  for (Index i = 0; i < dm.n_owned; ++i)
+    if (mask[static_cast<std::size_t>(i)]) {
+      mine.push_back(static_cast<double>(dm.local_to_global[static_cast<std::size_t>(i)]));
+      for (int c = 0; c < 3; ++c) mine.push_back(dm.local.coords[static_cast<std::size_t>(i)][c]);
+    }
+  const auto all = comm.all_gather_v(mine);
+  std::vector<std::size_t> order(all.size() / 4);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return all[4 * a] < all[4 * b]; });
+  std::vector<Point> whole;
+  whole.reserve(order.size());
+  for (const std::size_t k : order) whole.push_back({all[4 * k + 1], all[4 * k + 2], all[4 * k + 3]});
+  build(dm.local, whole);
+}
+
+void ShapeParameterisation::build(const Mesh& mesh, std::span<const Point> whole_surface) {
   RMDO_CHECK(!spec_.patches.empty(), InputError, "shape: no surface patch named (expected patches = [\"...\"])");
   const auto mask = deformation::patch_node_mask(mesh, spec_.patches);
   for (Index i = 0; i < mesh.n_nodes(); ++i)
@@ -18,7 +48,7 @@ ShapeParameterisation::ShapeParameterisation(const Mesh& mesh, ShapeSpec spec) :
   ref.reserve(nodes_.size());
   for (const Index i : nodes_) ref.push_back(mesh.coords[static_cast<std::size_t>(i)]);
   if (spec_.kind == ShapeKind::section) {
-    section_.emplace(ref, spec_.section);
+    section_.emplace(ref, spec_.section, whole_surface);
     names_ = section_->names();
   } else {
     ffd_.emplace(ref, spec_.ffd);

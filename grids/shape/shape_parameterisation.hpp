@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "core/mpi_comm.hpp"
+#include "grids/distributed_mesh.hpp"
 #include "grids/mesh.hpp"
 #include "grids/shape/ffd_lattice.hpp"
 #include "grids/shape/section_shape.hpp"
@@ -28,6 +30,12 @@ class ShapeParameterisation {
  public:
   /// InputError naming an unknown patch (with the mesh's patches) or a bad parameter.
   ShapeParameterisation(const Mesh& mesh, ShapeSpec spec);
+  /// A partitioned grid (collective on `comm`, the communicator `mesh` was distributed on):
+  /// the surface nodes are this rank's local ones (owned and ghost), and a section
+  /// parameterisation finds its sections (leading and trailing edges, chords) on the whole
+  /// surface, gathered from every rank's owned nodes in global order, so X_s(D) of a node does
+  /// not depend on the rank count. On one rank the same as the serial constructor.
+  ShapeParameterisation(const Communicator& comm, const DistributedMesh& mesh, ShapeSpec spec);
 
   int n_variables() const;
   /// Case-file names in design-vector order (shape:twist:k, shape:thickness:k:m, ...).
@@ -47,6 +55,8 @@ class ShapeParameterisation {
   std::vector<double> transpose(std::span<const double> d, std::span<const double> xbar) const;
 
  private:
+  void build(const Mesh& mesh, std::span<const Point> whole_surface);
+
   ShapeSpec spec_;
   std::vector<Index> nodes_;
   std::vector<std::string> names_;

@@ -2,6 +2,7 @@
 
 #include "core/errors.hpp"
 #include "grids/deformation/mesh_motion.hpp"
+#include "grids/halo.hpp"
 
 namespace rmdo::grids::shape {
 
@@ -34,12 +35,36 @@ gd::DeformationBoundary SurfaceToVolume::boundary_of(const Mesh& mesh, const Sha
   return b;
 }
 
+gd::DeformationBoundary SurfaceToVolume::boundary_of(const Communicator& comm, const DistributedMesh& mesh,
+                                                     const ShapeParameterisation& shape) {
+  // A ghost need not carry the boundary faces its owner has: the owners' flags, exchanged.
+  auto b = boundary_of(mesh.local, shape);
+  std::vector<std::int64_t> flags(b.dirichlet.size());
+  for (std::size_t i = 0; i < flags.size(); ++i) flags[i] = b.dirichlet[i] + 2 * b.wall[i];
+  halo_exchange(comm, mesh, flags, 1);
+  for (std::size_t i = 0; i < flags.size(); ++i) {
+    b.dirichlet[i] = static_cast<std::uint8_t>(flags[i] & 1);
+    b.wall[i] = static_cast<std::uint8_t>((flags[i] >> 1) & 1);
+  }
+  return b;
+}
+
 SurfaceToVolume::SurfaceToVolume(const Mesh& reference, const ShapeParameterisation& shape,
                                  const gd::DeformationSolverParams& params)
     : mesh_(reference),
       shape_(shape),
       planar_axis_(planar_axis_of(reference)),
+      n_owned_(reference.n_nodes()),
       system_(reference, boundary_of(reference, shape), params) {}
+
+SurfaceToVolume::SurfaceToVolume(const Communicator& comm, const DistributedMesh& reference,
+                                 const ShapeParameterisation& shape, const gd::DeformationSolverParams& params)
+    : mesh_(reference.local),
+      shape_(shape),
+      planar_axis_(planar_axis_of(reference.local)),
+      n_owned_(reference.n_owned),
+      comm_(comm),
+      system_(comm, reference, boundary_of(comm, reference, shape), params) {}
 
 void SurfaceToVolume::check(const gd::SolveReport& r, const char* what) const {
   RMDO_CHECK(r.converged, AnalysisError,
@@ -111,12 +136,19 @@ std::vector<double> SurfaceToVolume::gradient(std::span<const double> d, std::sp
     }
   if (planar_axis_ >= 0)
     for (std::size_t i = 0; i < mesh_.coords.size(); ++i) ubar[3 * i + static_cast<std::size_t>(planar_axis_)] = 0.0;
+  // Partitioned: the owned rows only (a ghost's x̄ is its owner's, and the transposed solve
+  // and the (∂b/∂d)ᵀ product are zero on ghost entries), so each surface node counts once.
+  for (std::size_t n = 0; n < nodes.size(); ++n)
+    if (nodes[n] >= n_owned_)
+      for (int c = 0; c < 3; ++c) xs_bar[3 * n + c] = 0.0;
   std::vector<double> lambda(system_.vector_size()), dbar(system_.vector_size());
   check(system_.solve_transpose(ubar, lambda), "adjoint");
   system_.rhs_transpose(lambda, dbar);
   for (std::size_t n = 0; n < nodes.size(); ++n)
     for (int c = 0; c < 3; ++c) xs_bar[3 * n + c] += dbar[3 * nodes[n] + c];
-  return shape_.transpose(d, xs_bar);
+  auto out = shape_.transpose(d, xs_bar);
+  if (comm_) comm_->all_reduce_sum(out);
+  return out;
 }
 
 }  // namespace rmdo::grids::shape

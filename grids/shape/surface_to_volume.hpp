@@ -12,6 +12,7 @@
 /// extruded from 2D (one layer between two symmetry planes) P zeroes the span component of
 /// the displacement so both planes stay planar, elsewhere P = I.
 #include <complex>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -26,6 +27,13 @@ class SurfaceToVolume {
   /// Assembles the elasticity system on `reference` (kept by reference with `shape`; both
   /// must outlive this object).
   SurfaceToVolume(const Mesh& reference, const ShapeParameterisation& shape,
+                  const deformation::DeformationSolverParams& params);
+  /// Partitioned: `reference` is distributed on `comm` and `shape` built on it (its parallel
+  /// constructor); the elasticity system is the parallel one (owned rows). Vectors are 3 per
+  /// LOCAL node: coordinates() and tangent() return every local node (ghosts exchanged),
+  /// gradient() reads x̄ at the owned nodes (ghost entries ignored: add them onto their owners
+  /// first) and returns the gradient summed over the ranks. Every member is collective.
+  SurfaceToVolume(const Communicator& comm, const DistributedMesh& reference, const ShapeParameterisation& shape,
                   const deformation::DeformationSolverParams& params);
 
   /// X(D), every node. `report` (optional) receives the elasticity solve's report; an
@@ -44,11 +52,15 @@ class SurfaceToVolume {
 
  private:
   static deformation::DeformationBoundary boundary_of(const Mesh& mesh, const ShapeParameterisation& shape);
+  static deformation::DeformationBoundary boundary_of(const Communicator& comm, const DistributedMesh& mesh,
+                                                      const ShapeParameterisation& shape);
   void check(const deformation::SolveReport& r, const char* what) const;
 
   const Mesh& mesh_;
   const ShapeParameterisation& shape_;
   int planar_axis_ = -1;
+  Index n_owned_ = 0;                        ///< all nodes when serial
+  std::optional<Communicator> comm_;         ///< partitioned only
   deformation::ElasticitySystem system_;
 };
 

@@ -16,3 +16,39 @@ target_link_libraries(mpi_adjoint_cli_compare PRIVATE rotormdo::core GTest::gtes
 target_compile_definitions(mpi_adjoint_cli_compare PRIVATE RMDO_ADJOINT_CLI_DIR="${adjoint_cli_dir}")
 add_test(NAME mpi.adjoint_cli.compare COMMAND mpi_adjoint_cli_compare)
 set_tests_properties(mpi.adjoint_cli.compare PROPERTIES LABELS mpi FIXTURES_REQUIRED adjoint_cli_runs)
+
+# The same with [shape] (adjoint_cli_shape_case.toml): the grid sensitivities ψᵀ∂R/∂X + ∂f/∂X
+# and the elasticity transpose on the partitioned grid, shape gradients on 1 and 3 ranks to
+# 1e-10 relative (issue 4). Section variables (twist, thickness, camber) with least-squares
+# gradients, and FFD variables with Green-Gauss gradients.
+set(adjoint_cli_shape_ffd --set solver.gradient=green-gauss --set shape.type=ffd
+    --set "shape.ffd_origin=[-0.05,-0.5,-0.15]" --set "shape.ffd_extent=[1.1,2.0,0.3]"
+    --set "shape.ffd_degree=[3,0,1]" --set shape.ffd_components=z
+    --set "shape.variables=shape:ffd:1:0:1:z,shape:ffd:2:0:0:z,shape:ffd:3:0:1:z")
+foreach(kind section ffd)
+  set(adjoint_cli_shape_dir ${CMAKE_CURRENT_BINARY_DIR}/adjoint_cli_shape_${kind})
+  if(kind STREQUAL "ffd")
+    set(extra_sets ${adjoint_cli_shape_ffd})
+  else()
+    set(extra_sets)
+  endif()
+  foreach(np 1 3)
+    add_test(NAME mpi.adjoint_cli_shape_${kind}.np${np}
+             COMMAND ${RMDO_MPIEXEC} --allow-run-as-root --oversubscribe -np ${np} $<TARGET_FILE:rotormdo> adjoint
+                     ${CMAKE_CURRENT_SOURCE_DIR}/adjoint_cli_shape_case.toml
+                     --set grid.file=${CMAKE_CURRENT_BINARY_DIR}/flow_cli/naca32.ugrid ${extra_sets}
+                     --output ${adjoint_cli_shape_dir}/np${np})
+    # TIMEOUT: 3 ranks took 106 s wall (23 s CPU, the Newton-Krylov primal 70 s) on the shared
+    # 2-core machine, and over 300 s beside another 3-rank run and a build.
+    set_tests_properties(mpi.adjoint_cli_shape_${kind}.np${np} PROPERTIES LABELS mpi PROCESSORS ${np} TIMEOUT 900
+                         FIXTURES_REQUIRED flow_cli_grid FIXTURES_SETUP adjoint_cli_shape_${kind}_runs)
+  endforeach()
+  add_executable(mpi_adjoint_cli_shape_${kind}_compare ${CMAKE_CURRENT_LIST_DIR}/test_adjoint_cli_compare.cpp)
+  target_link_libraries(mpi_adjoint_cli_shape_${kind}_compare PRIVATE rotormdo::core GTest::gtest_main)
+  target_compile_definitions(mpi_adjoint_cli_shape_${kind}_compare PRIVATE
+                             RMDO_ADJOINT_CLI_DIR="${adjoint_cli_shape_dir}" RMDO_ADJOINT_CLI_VARIABLES=5
+                             RMDO_ADJOINT_CLI_FUNCTIONS=2)
+  add_test(NAME mpi.adjoint_cli_shape_${kind}.compare COMMAND mpi_adjoint_cli_shape_${kind}_compare)
+  set_tests_properties(mpi.adjoint_cli_shape_${kind}.compare PROPERTIES LABELS mpi
+                       FIXTURES_REQUIRED adjoint_cli_shape_${kind}_runs)
+endforeach()

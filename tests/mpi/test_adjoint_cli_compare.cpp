@@ -5,6 +5,9 @@
 // and primitive adjoints onto their owners), and every run sits at machine level before the
 // adjoint solves 10 orders: the 1e-10 relative, each gradient relative to the largest
 // gradient of its function (a derivative near zero inherits the round-off of the big ones).
+// The same comparison serves the [shape] runs (RMDO_ADJOINT_CLI_VARIABLES: alpha_deg, mach and
+// the shape variables; their grid sensitivities and elasticity transpose run distributed too,
+// the elasticity solve to 1e-15, see adjoint_cli_shape_case.toml).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,6 +16,13 @@
 #include <string>
 
 #include "core/run_summary.hpp"
+
+#ifndef RMDO_ADJOINT_CLI_VARIABLES
+#define RMDO_ADJOINT_CLI_VARIABLES 2
+#endif
+#ifndef RMDO_ADJOINT_CLI_FUNCTIONS
+#define RMDO_ADJOINT_CLI_FUNCTIONS 3
+#endif
 
 namespace rmdo {
 namespace {
@@ -25,9 +35,9 @@ TEST(MpiAdjointCli, GradientsEqualOnOneAndThreeRanks) {
   const auto one = summary(1);
   ASSERT_EQ(one.status, RunStatus::converged);
   ASSERT_EQ(one.ranks, 1);
-  ASSERT_EQ(one.gradient.size(), 3u);  // cl, cd and the composite
+  ASSERT_EQ(one.gradient.size(), std::size_t{RMDO_ADJOINT_CLI_FUNCTIONS});  // cl, (cd) and the composite
   for (const auto& [f, by_var] : one.gradient) {
-    ASSERT_EQ(by_var.size(), 2u) << f;
+    ASSERT_EQ(by_var.size(), std::size_t{RMDO_ADJOINT_CLI_VARIABLES}) << f;
     for (const auto& [v, g] : by_var) EXPECT_TRUE(std::isfinite(g) && g != 0.0) << f << " " << v;
   }
   for (int np : {3}) {
@@ -38,6 +48,7 @@ TEST(MpiAdjointCli, GradientsEqualOnOneAndThreeRanks) {
     EXPECT_EQ(s.grid.edges, one.grid.edges);
     ASSERT_EQ(s.gradient.size(), one.gradient.size());
     for (const auto& [f, by_var] : one.gradient) {
+      ASSERT_EQ(s.gradient.at(f).size(), by_var.size()) << f;
       double scale = 0.0;
       for (const auto& [v, g] : by_var) scale = std::max(scale, std::abs(g));
       for (const auto& [v, g] : by_var) {

@@ -199,6 +199,52 @@ TEST(ShapeSection, BladeStationsInterpolateAlongTheSpan) {
   check_derivatives(shape, dd);
 }
 
+// A partitioned grid's rank holds part of the surface: with the sections found on the whole
+// surface (`sections_from`), each of its nodes gets the frame, hence the position for any
+// design, it has in the whole surface's parameterisation, bit for bit; on its own part the
+// leading and trailing edges would be wrong.
+TEST(ShapeSection, PartOfTheSurfaceTakesTheWholeSurfacesSections) {
+  const auto whole = blade_points();
+  SectionShapeParams p;
+  p.origin = {0.25, 0.0, 0.0};
+  p.stations = {0.0, 0.5, 1.0};
+  p.n_bumps = 2;
+  const SectionShape all(whole, p);
+  std::vector<Point> part;  // the aft 60 % of every section (no leading edge) and one section whole
+  std::vector<std::size_t> index;
+  for (std::size_t n = 0; n < whole.size(); ++n)
+    if (whole[n][0] - 0.1 * whole[n][1] > 0.4 * (1.0 - 0.3 * whole[n][1]) || whole[n][1] == 0.5) {
+      part.push_back(whole[n]);
+      index.push_back(n);
+    }
+  ASSERT_GT(part.size(), 10u);
+  ASSERT_LT(part.size(), whole.size() - 10);
+  const SectionShape piece(part, p, whole);
+  const SectionShape alone(part, p);
+  std::vector<double> d(15);
+  for (int k = 0; k < 15; ++k) d[k] = k < 3 ? 1.5 - k : 0.003 * (k - 6);
+  std::vector<Vec3<double>> xa(whole.size()), xp(part.size()), xl(part.size());
+  all.positions<double>(d, xa);
+  piece.positions<double>(d, xp);
+  alone.positions<double>(d, xl);
+  double alone_diff = 0.0;
+  for (std::size_t k = 0; k < part.size(); ++k) {
+    const auto& fa = all.frames()[index[k]];
+    const auto& fp = piece.frames()[k];
+    EXPECT_EQ(fp.chord, fa.chord);
+    EXPECT_EQ(fp.xi, fa.xi);
+    EXPECT_EQ(fp.side, fa.side);
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_EQ(xp[k][c], xa[index[k]][c]) << k << " " << c;
+      alone_diff = std::max(alone_diff, std::abs(xl[k][c] - xa[index[k]][c]));
+    }
+  }
+  EXPECT_GT(alone_diff, 1e-4);  // the part's own sections are other sections
+  // A node in no section of the whole surface is refused.
+  std::vector<Point> stray = {{0.5, 0.1, 0.0}};
+  EXPECT_THROW(SectionShape(stray, p, whole), InputError);
+}
+
 TEST(ShapeFfd, LatticeIsLinearAndReproducesTranslation) {
   const Mesh m = small_ogrid();
   ShapeSpec spec;
