@@ -84,7 +84,7 @@ void write_flow_outputs(const flow::FlowCase& c, const flow::FlowGeometry& geome
                         const flow::ViscousOutputs* viscous = nullptr) {
   const auto& gas = c.residual.gas;
   const auto& fs = c.residual.freestream;
-  for (const auto& p : flow::evaluate_probes(geometry, dm.local_to_global, q, gas, fs, c.output.probes, comm))
+  for (const auto& p : flow::evaluate_probes(geometry, dm.local_to_global, q, gas, fs, c.output.probes, comm, viscous))
     summary.probes[p.name] = p.value;
   const auto tables = flow::write_surface_tables(c.output_dir, geometry, dm.local_to_global, q, gas, fs, comm, viscous);
   if (comm.is_root())

@@ -279,8 +279,9 @@ void declare_output_keys(ConfigSchema& schema) {
       .not_hashed();
   probe.choice("quantity", required_key,
                {"pressure", "cp", "density", "mach", "temperature", "velocity_x", "velocity_y", "velocity_z",
-                "nut"},
-               "Sampled quantity (non-dimensional, interpolated in the containing cell)")
+                "nut", "cf_x", "cf_y", "cf_z"},
+               "Sampled quantity (non-dimensional, at the grid node nearest to the location); cf_x|y|z: skin "
+               "friction (body axes) at the no-slip wall node nearest to it, viscous runs only")
       .not_hashed();
   probe.real_array("location", required_key, "Probe position").size(3).units("grid").not_hashed();
 }

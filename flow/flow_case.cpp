@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/errors.hpp"
+#include "flow/flow_outputs.hpp"
 
 namespace rmdo::flow {
 
@@ -262,6 +263,14 @@ FlowCase load_flow_case(const Config& cfg) {
   c.output_dir = cfg.get<std::string>("output.dir");
   read_unsteady_params(cfg, c);
   read_rotor_params(cfg, c);
+  // Skin-friction probes read the steady viscous run's wall outputs (flow_outputs.hpp).
+  for (const auto& r : cfg.records("output.probe")) {
+    const auto quantity = r.get<std::string>("quantity");
+    RMDO_CHECK(!is_wall_probe_quantity(quantity) || (c.residual.viscous.enabled && c.time_steps == 0), InputError,
+               cfg.source_name() << ":" << r.line << ": [[output.probe]] quantity '" << quantity
+                                 << "' (skin friction) needs a steady viscous run ([equations] type laminar, "
+                                    "rans-sa or rans-sa-neg, [time] steps = 0)");
+  }
   c.two_dimensional = cfg.get<bool>("grid.two_dimensional");
   if (c.two_dimensional) {  // what the 2-D mode does not cover yet (flow/two_dimensional.hpp)
     const char* missing = c.residual.viscous.enabled ? "viscous and RANS equations (set [equations] type = 'euler')"

@@ -109,23 +109,45 @@ ViscousOutputs compute_viscous_outputs(const FlowGeometry& g, const ResidualPara
   return out;
 }
 
+bool is_wall_probe_quantity(const std::string& quantity) {
+  return quantity == "cf_x" || quantity == "cf_y" || quantity == "cf_z";
+}
+
 std::vector<ProbeResult> evaluate_probes(const FlowGeometry& g, std::span<const Index> l2g,
                                          std::span<const double> q, const GasModel& gas, const Freestream& fs,
-                                         const std::vector<ProbeSpec>& probes, const Communicator& comm) {
+                                         const std::vector<ProbeSpec>& probes, const Communicator& comm,
+                                         const ViscousOutputs* viscous) {
   std::vector<ProbeResult> out;
   for (const auto& spec : probes) {
-    // Nearest owned node here, then the nearest over ranks (ties: lower global id).
+    // Nearest owned node here (a wall probe: nearest owned no-slip wall node, `entry` its
+    // boundary entry), then the nearest over ranks (ties: lower global id).
+    const bool wall = is_wall_probe_quantity(spec.quantity);
+    RMDO_CHECK(!wall || (viscous != nullptr && viscous->cf.size() == g.boundary.size()), InputError,
+               "probe '" << spec.name << "': quantity '" << spec.quantity << "' needs a viscous run");
     double best = std::numeric_limits<double>::infinity();
     Index best_node = -1;
-    for (Index i = 0; i < g.n_owned; ++i) {
+    std::size_t entry = 0;
+    const auto consider = [&](Index i, std::size_t ib) {
       const auto& x = g.coords[static_cast<std::size_t>(i)];
       const double d = std::hypot(x[0] - spec.location[0], x[1] - spec.location[1], x[2] - spec.location[2]);
       if (d < best || (d == best && best_node >= 0 && global_id(l2g, i) < global_id(l2g, best_node))) {
         best = d;
         best_node = i;
+        entry = ib;
       }
+    };
+    if (wall) {
+      for (std::size_t ib = 0; ib < g.boundary.size(); ++ib) {
+        const auto& b = g.boundary[ib];
+        if (b.node < g.n_owned && g.patches[static_cast<std::size_t>(b.patch)].kind == BcKind::no_slip_wall)
+          consider(b.node, ib);
+      }
+    } else {
+      for (Index i = 0; i < g.n_owned; ++i) consider(i, 0);
     }
     const double global_best = comm.all_reduce_min(best);
+    RMDO_CHECK(global_best < std::numeric_limits<double>::infinity(), InputError,
+               "probe '" << spec.name << "': quantity '" << spec.quantity << "' needs a no-slip wall in the grid");
     const std::int64_t mine = best == global_best && best_node >= 0 ? global_id(l2g, best_node)
                                                                       : std::numeric_limits<std::int64_t>::max();
     const std::int64_t winner = comm.all_reduce_min(mine);
@@ -133,7 +155,9 @@ std::vector<ProbeResult> evaluate_probes(const FlowGeometry& g, std::span<const 
     int holder = comm.size();
     if (best_node >= 0 && global_id(l2g, best_node) == winner) {
       const auto& x = g.coords[static_cast<std::size_t>(best_node)];
-      pack = {node_quantity(prim_at(q, best_node, gas), spec.quantity, gas, fs), x[0], x[1], x[2], best, 0.0};
+      const double value = wall ? viscous->cf[entry][static_cast<std::size_t>(spec.quantity[3] - 'x')]
+                                : node_quantity(prim_at(q, best_node, gas), spec.quantity, gas, fs);
+      pack = {value, x[0], x[1], x[2], best, 0.0};
       holder = comm.rank();
     }
     const int root = static_cast<int>(comm.all_reduce_min(static_cast<std::int64_t>(holder)));

@@ -33,12 +33,19 @@ struct ProbeResult {
   double node_distance = 0.0;          ///< |x_node − location|
 };
 
+struct ViscousOutputs;
+
+/// True for the probe quantities read from the wall skin friction (cf_x, cf_y, cf_z).
+bool is_wall_probe_quantity(const std::string& quantity);
+
 /// Collective. `q`: 5 conservative values per local node; `local_to_global` the global id of
 /// each local node (the identity when empty). Ties in distance go to the lower global id.
+/// cf_x|y|z probes take the owned no-slip wall node nearest to the location and its skin
+/// friction from `viscous` (InputError without it or without such a wall).
 std::vector<ProbeResult> evaluate_probes(const FlowGeometry& geometry, std::span<const Index> local_to_global,
                                          std::span<const double> q, const GasModel& gas,
                                          const Freestream& freestream, const std::vector<ProbeSpec>& probes,
-                                         const Communicator& comm);
+                                         const Communicator& comm, const ViscousOutputs* viscous = nullptr);
 
 /// Wall and volume quantities of a viscous run (docs/theory.md, Eqs. V.12 and V.14).
 struct ViscousOutputs {
