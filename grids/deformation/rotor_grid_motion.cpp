@@ -2,9 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
+#include <Eigen/Dense>
+
 #include "core/errors.hpp"
+#include "grids/deformation/nearest_point.hpp"
 #include "grids/deformation/mesh_motion.hpp"
 
 namespace rmdo::grids::deformation {
@@ -100,27 +104,20 @@ Point articulated_position(const RotorFrame& f, const Point& e_r, const BladeArt
 }
 
 RotorGridMotion::RotorGridMotion(const Mesh& mesh, RotorFrame frame, std::vector<std::string> blade_patches,
-                                 std::vector<double> blade_azimuths, DeformationSolverParams params)
+                                 std::vector<double> blade_azimuths, DeformationSolverParams params,
+                                 RigidBladeRegion rigid)
     : comm_(Communicator::serial()), frame_(frame) {
   setup(mesh, mesh.n_nodes(), std::move(blade_patches), std::move(blade_azimuths));
-  DeformationBoundary boundary;
-  boundary.dirichlet = boundary_node_mask(mesh);
-  boundary.wall.assign(boundary.dirichlet.size(), 0);
-  for (const auto& nodes : blade_nodes_)
-    for (Index i : nodes) boundary.wall[static_cast<std::size_t>(i)] = 1;
+  const DeformationBoundary boundary = rigid_regions(mesh, rigid);
   system_ = std::make_unique<ElasticitySystem>(mesh, boundary, params);
 }
 
 RotorGridMotion::RotorGridMotion(const Communicator& comm, const DistributedMesh& mesh, RotorFrame frame,
                                  std::vector<std::string> blade_patches, std::vector<double> blade_azimuths,
-                                 DeformationSolverParams params)
+                                 DeformationSolverParams params, RigidBladeRegion rigid)
     : comm_(comm), frame_(frame) {
   setup(mesh.local, mesh.n_owned, std::move(blade_patches), std::move(blade_azimuths));
-  DeformationBoundary boundary;
-  boundary.dirichlet = boundary_node_mask(mesh.local);
-  boundary.wall.assign(boundary.dirichlet.size(), 0);
-  for (const auto& nodes : blade_nodes_)
-    for (Index i : nodes) boundary.wall[static_cast<std::size_t>(i)] = 1;
+  const DeformationBoundary boundary = rigid_regions(mesh.local, rigid);
   system_ = std::make_unique<ElasticitySystem>(comm, mesh, boundary, params);
 }
 
@@ -145,6 +142,126 @@ void RotorGridMotion::setup(const Mesh& local, Index n_owned, std::vector<std::s
     blade_nodes_.push_back(std::move(nodes));
     azimuths_.push_back(azimuths.empty() ? 2.0 * std::numbers::pi * static_cast<double>(b) / static_cast<double>(n_b)
                                          : azimuths[b]);
+  }
+  fit_rotation_.assign(n_b, {1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0});
+  fit_shift_.assign(n_b, Point{0.0, 0.0, 0.0});
+}
+
+DeformationBoundary RotorGridMotion::rigid_regions(const Mesh& local, RigidBladeRegion rigid) {
+  DeformationBoundary boundary;
+  boundary.dirichlet = boundary_node_mask(local);
+  boundary.wall.assign(boundary.dirichlet.size(), 0);
+  for (const auto& nodes : blade_nodes_)
+    for (Index i : nodes) boundary.wall[static_cast<std::size_t>(i)] = 1;
+  rigid_ = rigid;
+  if (!rigid_.enabled) return boundary;
+  RMDO_CHECK(rigid_.inner >= 0.0, InputError,
+             "rotor grid motion: the rigid blade region distance must be >= 0, got " << rigid_.inner);
+  const std::size_t n = reference_.size(), n_b = blade_nodes_.size();
+  // Every rank needs the whole reference surface of every blade (owned nodes gathered), and of
+  // the other boundaries, for the distances; ghosts then agree with their owners.
+  auto gather = [&](auto&& take) {
+    std::vector<double> mine;
+    for (std::size_t i = 0; i < static_cast<std::size_t>(n_owned_); ++i)
+      if (take(i)) mine.insert(mine.end(), reference_[i].begin(), reference_[i].end());
+    const auto all = comm_.all_gather_v(mine);
+    std::vector<Point> pts(all.size() / 3);
+    for (std::size_t k = 0; k < pts.size(); ++k) pts[k] = {all[3 * k], all[3 * k + 1], all[3 * k + 2]};
+    return pts;
+  };
+  std::vector<NearestPoint> blade_sets;
+  std::vector<std::vector<Point>> blade_points(n_b);
+  for (std::size_t b = 0; b < n_b; ++b) {
+    blade_points[b] = gather([&](std::size_t i) {
+      return std::binary_search(blade_nodes_[b].begin(), blade_nodes_[b].end(), static_cast<Index>(i));
+    });
+    blade_sets.emplace_back(blade_points[b]);
+  }
+  if (rigid_.inner == 0.0) {
+    const NearestPoint others(
+        gather([&](std::size_t i) { return boundary.dirichlet[i] != 0 && boundary.wall[i] == 0; }));
+    double d_bb = std::numeric_limits<double>::infinity(), d_bf = d_bb;
+    for (std::size_t b = 0; b < n_b; ++b)
+      for (const Point& x : blade_points[b]) {
+        d_bf = std::min(d_bf, others.distance(x));
+        for (std::size_t c = 0; c < n_b; ++c)
+          if (c != b) d_bb = std::min(d_bb, blade_sets[c].distance(x));
+      }
+    rigid_.inner = std::min(0.2 * d_bb, 0.5 * d_bf);
+    RMDO_CHECK(std::isfinite(rigid_.inner), InputError,
+               "rotor grid motion: a single blade and no other boundary: give the rigid blade region distance");
+  }
+  // Ω_b (Eq. U.16): the nodes within `inner` of blade b, the nearest blade where two qualify;
+  // boundary nodes of other patches stay fixed.
+  std::vector<double> root(n_b, std::numeric_limits<double>::infinity());
+  auto span_coordinate = [&](std::size_t b, const Point& x) {
+    return dot({x[0] - frame_.hub[0], x[1] - frame_.hub[1], x[2] - frame_.hub[2]}, span_axis(static_cast<int>(b)));
+  };
+  for (std::size_t b = 0; b < n_b; ++b)
+    for (const Point& x : blade_points[b]) root[b] = std::min(root[b], span_coordinate(b, x));
+  region_.assign(n, -1);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (boundary.dirichlet[i] && !boundary.wall[i]) continue;
+    double best = rigid_.inner;
+    for (std::size_t b = 0; b < n_b; ++b) {
+      // Outboard of the root section only: the hub between the roots, where neighbouring
+      // blades pitch in different senses, is left to the elasticity.
+      if (span_coordinate(b, reference_[i]) < root[b]) continue;
+      const double d = blade_sets[b].distance(reference_[i]);
+      if (d <= best) {
+        best = d;
+        region_[i] = static_cast<int>(b);
+      }
+    }
+    if (region_[i] >= 0) boundary.dirichlet[i] = boundary.wall[i] = 1;
+  }
+  return boundary;
+}
+
+void RotorGridMotion::fit_rigid_parts(const std::vector<std::vector<Point>>& surfaces) const {
+  // Least-squares rigid motion of each blade surface (Kabsch; Eq. U.15): centroids, then the
+  // cross-covariance about them, both summed over the owned nodes of every rank.
+  const std::size_t n_b = blade_nodes_.size();
+  std::vector<double> c(7 * n_b, 0.0);
+  for (std::size_t b = 0; b < n_b; ++b)
+    for (std::size_t k = 0; k < blade_nodes_[b].size(); ++k) {
+      const auto i = static_cast<std::size_t>(blade_nodes_[b][k]);
+      if (i >= static_cast<std::size_t>(n_owned_)) continue;
+      for (int d = 0; d < 3; ++d) {
+        c[7 * b + d] += reference_[i][d];
+        c[7 * b + 3 + d] += surfaces[b][k][d];
+      }
+      c[7 * b + 6] += 1.0;
+    }
+  comm_.all_reduce_sum(c);
+  std::vector<double> h(9 * n_b, 0.0);
+  for (std::size_t b = 0; b < n_b; ++b)
+    for (std::size_t k = 0; k < blade_nodes_[b].size(); ++k) {
+      const auto i = static_cast<std::size_t>(blade_nodes_[b][k]);
+      if (i >= static_cast<std::size_t>(n_owned_)) continue;
+      const double m = c[7 * b + 6];
+      for (int p = 0; p < 3; ++p)
+        for (int q = 0; q < 3; ++q)
+          h[9 * b + 3 * p + q] += (reference_[i][p] - c[7 * b + p] / m) * (surfaces[b][k][q] - c[7 * b + 3 + q] / m);
+    }
+  comm_.all_reduce_sum(h);
+  for (std::size_t b = 0; b < n_b; ++b) {
+    const double m = c[7 * b + 6];
+    RMDO_CHECK(m >= 3.0, InputError, "rotor grid motion: blade " << b + 1 << " has fewer than 3 surface nodes");
+    Eigen::Matrix3d H;
+    for (int p = 0; p < 3; ++p)
+      for (int q = 0; q < 3; ++q) H(p, q) = h[9 * b + 3 * p + q];
+    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    Eigen::Matrix3d fix = Eigen::Matrix3d::Identity();
+    fix(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0.0 ? -1.0 : 1.0;
+    const Eigen::Matrix3d R = svd.matrixV() * fix * svd.matrixU().transpose();
+    const Eigen::Vector3d xr(c[7 * b] / m, c[7 * b + 1] / m, c[7 * b + 2] / m);
+    const Eigen::Vector3d xs(c[7 * b + 3] / m, c[7 * b + 4] / m, c[7 * b + 5] / m);
+    const Eigen::Vector3d t = xs - R * xr;
+    for (int p = 0; p < 3; ++p) {
+      for (int q = 0; q < 3; ++q) fit_rotation_[b][static_cast<std::size_t>(3 * p + q)] = R(p, q);
+      fit_shift_[b][static_cast<std::size_t>(p)] = t(p);
+    }
   }
 }
 
@@ -193,6 +310,25 @@ SolveReport RotorGridMotion::coordinates(double phi, const std::vector<std::vect
   SolveReport report;
   report.converged = true;
   std::vector<double> u(3 * n, 0.0);
+  if (rigid_.enabled && comm_.all_reduce_max(moved) > 0.0) {
+    // The rigid regions move with their blade's rigid part (Eq. U.17); the blade nodes keep
+    // their own positions (T_r X̂_s plus the remainder), so K carries both outwards.
+    fit_rigid_parts(surfaces);
+    std::vector<std::uint8_t> on_blade(n, 0);
+    for (const auto& nodes : blade_nodes_)
+      for (Index i : nodes) on_blade[static_cast<std::size_t>(i)] = 1;
+    for (std::size_t i = 0; i < n; ++i) {
+      const int b = region_[i];
+      if (b < 0 || on_blade[i]) continue;
+      const auto& R = fit_rotation_[static_cast<std::size_t>(b)];
+      const auto& t = fit_shift_[static_cast<std::size_t>(b)];
+      const Point& x = reference_[i];
+      for (int p = 0; p < 3; ++p) {
+        d[3 * i + p] = R[3 * p] * x[0] + R[3 * p + 1] * x[1] + R[3 * p + 2] * x[2] + t[p] - x[p];
+        moved = std::max(moved, std::abs(d[3 * i + p]));
+      }
+    }
+  }
   // Collective decision: every rank solves when any blade moved anywhere.
   if (comm_.all_reduce_max(moved) > 0.0) report = system_->solve(d, u);
   coords.resize(n);
@@ -200,8 +336,14 @@ SolveReport RotorGridMotion::coordinates(double phi, const std::vector<std::vect
     const Point x = {reference_[i][0] + u[3 * i], reference_[i][1] + u[3 * i + 1], reference_[i][2] + u[3 * i + 2]};
     coords[i] = rotate_azimuth(frame_, x, phi);
   }
-  // The blades sit exactly where they were asked to be (the solve reproduces Dirichlet values
-  // only to round-off of b − A x on those rows).
+  // The rigid regions and the blades sit exactly where they were asked to be (the solve
+  // reproduces Dirichlet values only to round-off of b − A x on those rows).
+  if (rigid_.enabled)
+    for (std::size_t i = 0; i < n; ++i)
+      if (region_[i] >= 0) {
+        const Point x = {reference_[i][0] + d[3 * i], reference_[i][1] + d[3 * i + 1], reference_[i][2] + d[3 * i + 2]};
+        coords[i] = rotate_azimuth(frame_, x, phi);
+      }
   for (std::size_t b = 0; b < surfaces.size(); ++b)
     for (std::size_t k = 0; k < blade_nodes_[b].size(); ++k)
       coords[static_cast<std::size_t>(blade_nodes_[b][k])] = rotate_azimuth(frame_, surfaces[b][k], phi);

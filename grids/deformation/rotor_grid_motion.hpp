@@ -19,9 +19,27 @@
 /// θ > 0 nose up, β > 0 tip up (along the shaft), ζ > 0 lag (tip against the rotation).
 /// Hinge sequence from the hub: flap, lag, pitch.
 ///
+/// Rigid blade regions (optional, RigidBladeRegion; docs/theory.md, Eqs. U.15–U.18; issue 8 item
+/// 3): each blade's surface motion splits into its rigid part T_r,b (the least-squares rigid
+/// motion of the surface, Kabsch: the blade's average pitch, flap and lag, plus its mean
+/// displacement) and the remainder. The grid nodes within `inner` of blade b and outboard of
+/// its root (the rigid region Ω_b) move with T_r,b, and the elasticity takes the blades' remainder and carries the
+/// rigid regions' motion out to the fixed far field (the regions are Dirichlet nodes of K):
+///
+///   u = T_r,b x̂ − x̂ on Ω_b,  u = X_s − X̂_s on blade b  (= T_r,b X̂_s − X̂_s + remainder),
+///   K u = 0 on the other free nodes,  u = 0 on the other boundaries.
+///
+/// A rigid articulation leaves no remainder: the blade and its region move exactly rigidly
+/// (volume ratio 1 there, the near-wall cells keep their shape exactly), and the cells outside
+/// absorb the motion. Measured on the tiny Caradonna–Tung grid (docs/verification.md): the
+/// global minimum volume ratio does not improve on the elasticity alone (its worst cells lie
+/// between the blade roots), so the regions are off by default.
+///
 /// The stiffness matrix is assembled once on the reference grid (total-Lagrangian: the same
 /// operator every step, one GMRES solve per time level from a zero initial guess, so a step
 /// recomputed after a restart gives bitwise the same coordinates).
+#include <array>
+#include <cstdint>
 #include <memory>
 #include <span>
 #include <string>
@@ -53,6 +71,17 @@ struct BladeAngle {
   bool is_zero() const;
 };
 
+/// The rigid blade regions of RotorGridMotion (case key `[motion] rigid_blade_region`).
+struct RigidBladeRegion {
+  bool enabled = false;
+  /// Ω_b: the nodes within this distance [grid units] of blade b's reference surface nodes and
+  /// outboard of its root section (the hub between the roots is left to the elasticity);
+  /// 0 picks 0.2 d_bb (d_bb: the smallest distance between nodes of different blades, so that
+  /// regions never touch and leave room between them), capped at half the smallest distance
+  /// from a blade node to a node of another boundary.
+  double inner = 0.0;
+};
+
 /// Prescribed articulation of every blade (each at its own azimuth ψ_b(t) = ψ_b + φ(t)).
 struct BladeArticulation {
   BladeAngle pitch;  ///< θ(ψ) = θ₀ + θ₁c cos ψ + θ₁s sin ψ (+ higher harmonics)
@@ -76,12 +105,23 @@ class RotorGridMotion {
   /// (InputError naming an unknown patch); `blade_azimuths[b]` its reference azimuth ψ_b [rad]
   /// (empty: 2π b / N_b, the rotor-grid convention).
   RotorGridMotion(const Mesh& mesh, RotorFrame frame, std::vector<std::string> blade_patches,
-                  std::vector<double> blade_azimuths = {}, DeformationSolverParams params = {});
+                  std::vector<double> blade_azimuths = {}, DeformationSolverParams params = {},
+                  RigidBladeRegion rigid = {});
   /// Parallel, collective on `comm` (the communicator `mesh` was distributed on); every local
   /// node (owned and ghost) gets coordinates. `mesh` need not outlive the object.
   RotorGridMotion(const Communicator& comm, const DistributedMesh& mesh, RotorFrame frame,
                   std::vector<std::string> blade_patches, std::vector<double> blade_azimuths = {},
-                  DeformationSolverParams params = {});
+                  DeformationSolverParams params = {}, RigidBladeRegion rigid = {});
+
+  /// The rigid regions in use, with the default distance filled in (InputError at construction
+  /// when inner < 0).
+  const RigidBladeRegion& rigid_region() const { return rigid_; }
+  /// The blade whose rigid region holds local node i (−1: none; always −1 when off).
+  int rigid_region_of(Index i) const { return region_.empty() ? -1 : region_[static_cast<std::size_t>(i)]; }
+  /// The rigid part of blade b's motion in the last coordinates() call: x ↦ rotation·x + shift
+  /// (row-major rotation; identity and zero when the regions are off).
+  const std::array<double, 9>& rigid_rotation(int b) const { return fit_rotation_.at(static_cast<std::size_t>(b)); }
+  const Point& rigid_shift(int b) const { return fit_shift_.at(static_cast<std::size_t>(b)); }
 
   int n_blades() const { return static_cast<int>(blade_nodes_.size()); }
   const RotorFrame& frame() const { return frame_; }
@@ -110,6 +150,14 @@ class RotorGridMotion {
 
  private:
   void setup(const Mesh& local, Index n_owned, std::vector<std::string> patches, std::vector<double> azimuths);
+  /// Ω_b membership (region_) and the Dirichlet flags of K; collective.
+  DeformationBoundary rigid_regions(const Mesh& local, RigidBladeRegion rigid);
+  void fit_rigid_parts(const std::vector<std::vector<Point>>& surfaces) const;
+
+  RigidBladeRegion rigid_;
+  std::vector<int> region_;  ///< blade index of each local node's rigid region, −1 outside
+  mutable std::vector<std::array<double, 9>> fit_rotation_;
+  mutable std::vector<Point> fit_shift_;
 
   Communicator comm_;
   RotorFrame frame_;
