@@ -31,16 +31,15 @@ Block primitive_jacobian(const double* q, double gamma) {
 /// f · dw for dw = primitive_jacobian(q): block_multiply's sums in its order, less the terms
 /// whose dw factor is a structural zero (row 0 is e₀; column 1+k has entries in rows 1+k and
 /// 4 only; column 4 in row 4 only), hence its values (adding a ±0 product is exact).
-Block multiply_primitive_jacobian(const Block& f, const Block& dw) {
-  Block c;
+inline void multiply_primitive_jacobian(const Block& f, const Block& dw, Block& c) {
   for (int r = 0; r < 5; ++r) {
     const double* fr = &f[static_cast<std::size_t>(5 * r)];
-    double* cr = &c[static_cast<std::size_t>(5 * r)];
+    double cr[5];  // local: a store to c could otherwise alias f or dw
     cr[0] = fr[0] * dw[0] + fr[1] * dw[5] + fr[2] * dw[10] + fr[3] * dw[15] + fr[4] * dw[20];
     for (int k = 1; k < 4; ++k) cr[k] = fr[k] * dw[static_cast<std::size_t>(6 * k)] + fr[4] * dw[static_cast<std::size_t>(20 + k)];
     cr[4] = fr[4] * dw[24];
+    for (int k = 0; k < 5; ++k) c[static_cast<std::size_t>(5 * r + k)] = cr[k];
   }
-  return c;
 }
 
 }  // namespace
@@ -81,6 +80,20 @@ void assemble_first_order_jacobian(const FlowGeometry& g, const ResidualParams& 
     return d;
   };
   const bool by_dual = method == FluxJacobian::dual;
+  // The 2-D mode (flow/two_dimensional.hpp): a velocity component that is a strong symmetry row
+  // at every node, exactly zero in every state and every edge area: the planar Roe Jacobian
+  // (roe_flux_jacobian<double, span>, the same blocks with the span derivatives skipped).
+  int planar = -1;
+  for (int a = 0; a < 3 && planar < 0 && !by_dual; ++a) {
+    bool all = g.n_nodes > 0 && g.n_owned == g.n_nodes && g.symmetry_mask.size() == n;  // serial, as the 2-D mode
+    for (std::size_t i = 0; i < n && all; ++i)
+      all = (g.symmetry_mask[i] & (1u << a)) != 0 && w[i].u[static_cast<std::size_t>(a)] == 0.0;
+    for (const Index e : g.active_edges) {
+      if (!all) break;
+      all = g.metrics.edge_areas[static_cast<std::size_t>(e)][static_cast<std::size_t>(a)] == 0.0;
+    }
+    if (all) planar = a;
+  }
   for (const Index e : g.active_edges) {
     const Index i = g.edges.nodes[e][0], j = g.edges.nodes[e][1];
     // Moving faces (ALE, rotating frame): the flux through the face at its speed (Eq. U.9).
@@ -103,7 +116,12 @@ void assemble_first_order_jacobian(const FlowGeometry& g, const ResidualParams& 
     }
     if (!by_dual) {
       Block al, ar;
-      roe_flux_jacobian(params.roe, w[i], w[j], g.metrics.edge_areas[e], vs, al, ar);
+      switch (planar) {
+        case 0: roe_flux_jacobian<double, 0>(params.roe, w[i], w[j], g.metrics.edge_areas[e], vs, al, ar); break;
+        case 1: roe_flux_jacobian<double, 1>(params.roe, w[i], w[j], g.metrics.edge_areas[e], vs, al, ar); break;
+        case 2: roe_flux_jacobian<double, 2>(params.roe, w[i], w[j], g.metrics.edge_areas[e], vs, al, ar); break;
+        default: roe_flux_jacobian(params.roe, w[i], w[j], g.metrics.edge_areas[e], vs, al, ar);
+      }
       if (viscous) {
         for (int k = 0; k < 25; ++k) {
           fl[k] += al[k];
@@ -116,8 +134,8 @@ void assemble_first_order_jacobian(const FlowGeometry& g, const ResidualParams& 
     }
     Block& bl = jac.edge_left[e];
     Block& br = jac.edge_right[e];
-    bl = multiply_primitive_jacobian(fl, dw[i]);
-    br = multiply_primitive_jacobian(fr, dw[j]);
+    multiply_primitive_jacobian(fl, dw[i], bl);
+    multiply_primitive_jacobian(fr, dw[j], br);
     Block& di = jac.diagonal[i];
     Block& dj = jac.diagonal[j];
     for (int k = 0; k < 25; ++k) {

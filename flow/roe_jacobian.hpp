@@ -35,7 +35,10 @@ constexpr bool roe_fixes_linear_waves(const P& p) {
 
 /// ∂F/∂w of the physical flux (Eq. F.3) through the area vector S at face speed v_s, row-major
 /// (rows: mass, momenta, energy; columns: ρ, u, v, w, p). `scale` multiplies every entry.
-template <class Scalar>
+/// Span ≥ 0 (the 2-D mode, see roe_flux_jacobian): u[Span] = S[Span] = 0 exactly, and the
+/// terms that are then exact zeros are skipped; the one nonzero span entry, ∂(ρu_s θ)/∂u_s =
+/// ρθ, is the generic expression's value.
+template <class Scalar, int Span = -1>
 void add_physical_flux_jacobian(const Prim<Scalar>& w, const std::array<double, 3>& area, double face_speed,
                                 double gamma, double scale, FluxBlock<Scalar>& jac) {
   const double gg = gamma / (gamma - 1.0);
@@ -44,24 +47,36 @@ void add_physical_flux_jacobian(const Prim<Scalar>& w, const std::array<double, 
   const Scalar h = gg * w.p / w.rho + 0.5 * dot3(w.u, w.u);
   // ∂/∂ρ
   jac[0] += scale * theta;
-  for (int k = 0; k < 3; ++k) jac[5 * (1 + k)] += scale * (w.u[k] * theta);
+  for (int k = 0; k < 3; ++k)
+    if (k != Span) jac[5 * (1 + k)] += scale * (w.u[k] * theta);
   jac[20] += scale * (theta * h - theta * gg * w.p / w.rho);
+  if constexpr (Span >= 0) jac[6 * (1 + Span)] += scale * mass;  // (ρ S_s) u_s + ρθ = ρθ
   // ∂/∂u_m
   for (int m = 0; m < 3; ++m) {
+    if (m == Span) continue;
     const Scalar rs = w.rho * area[m];
     jac[1 + m] += scale * rs;
-    for (int k = 0; k < 3; ++k) jac[5 * (1 + k) + 1 + m] += scale * (k == m ? rs * w.u[k] + mass : rs * w.u[k]);
+    for (int k = 0; k < 3; ++k)
+      if (k != Span) jac[5 * (1 + k) + 1 + m] += scale * (k == m ? rs * w.u[k] + mass : rs * w.u[k]);
     jac[20 + 1 + m] += scale * (rs * h + mass * w.u[m]);
   }
   // ∂/∂p
-  for (int k = 0; k < 3; ++k) jac[5 * (1 + k) + 4] += scale * area[k];
+  for (int k = 0; k < 3; ++k)
+    if (k != Span) jac[5 * (1 + k) + 4] += scale * area[k];
   jac[24] += scale * (mass * gg / w.rho + face_speed);
 }
 
 /// jac_left = ∂F/∂w_L, jac_right = ∂F/∂w_R of RoeFlux<Scalar>{p}(left, right, area, face_speed)
 /// (both overwritten). The area vector and the face speed are constants (the geometry is
 /// passive in a first-order Jacobian).
-template <class Scalar>
+///
+/// Span ≥ 0: the 2-D mode's planar edge (flow/two_dimensional.hpp), velocity component Span of
+/// both states and area component Span exactly zero (the caller checks). Every derivative along
+/// the Roe state's ũ_s is then an exact zero product and is skipped (4 of the 5 directions
+/// left), and the span momentum row, whose only nonzero entries are ∂/∂u_s (the shear wave
+/// s₄ = |θ|ρ̃ and the diagonal s₁ + s₂ + s₃), is formed directly: the blocks equal the generic
+/// ones (Span = −1) entry by entry (tests/unit/flow/test_roe_jacobian.cpp).
+template <class Scalar, int Span = -1>
 void roe_flux_jacobian(const RoeParams& p, const Prim<Scalar>& left, const Prim<Scalar>& right,
                        const std::array<double, 3>& area, double face_speed, FluxBlock<Scalar>& jac_left,
                        FluxBlock<Scalar>& jac_right) {
@@ -96,14 +111,18 @@ void roe_flux_jacobian(const RoeParams& p, const Prim<Scalar>& left, const Prim<
   using G = std::array<Scalar, 5>;
   G ga{};
   ga[4] = g1 / (2.0 * a);
-  for (int k = 0; k < 3; ++k) ga[1 + k] = -g1 * u[k] / (2.0 * a);
+  for (int k = 0; k < 3; ++k)
+    if (k != Span) ga[1 + k] = -g1 * u[k] / (2.0 * a);
   G gtheta{};
-  for (int k = 0; k < 3; ++k) gtheta[1 + k] = Scalar(n[k]);
+  for (int k = 0; k < 3; ++k)
+    if (k != Span) gtheta[1 + k] = Scalar(n[k]);
+  constexpr int cs = Span >= 0 ? 1 + Span : -1;  // the Roe-state direction ũ_s skipped below
 
   // Eigenvalues |θ − a|, |θ|, |θ + a| with Harten's fix; abs'(0) = +1 (Dual's convention).
   Scalar lam[3] = {theta - a, theta, theta + a};
-  G gl[3];
+  G gl[3] = {};
   for (int c = 0; c < 5; ++c) {
+    if (c == cs) continue;
     gl[0][c] = gtheta[c] - ga[c];
     gl[1][c] = gtheta[c];
     gl[2][c] = gtheta[c] + ga[c];
@@ -111,7 +130,8 @@ void roe_flux_jacobian(const RoeParams& p, const Prim<Scalar>& left, const Prim<
   for (int w = 0; w < 3; ++w)
     if (rmdo::real(lam[w]) < 0.0) {
       lam[w] = -lam[w];
-      for (int c = 0; c < 5; ++c) gl[w][c] = -gl[w][c];
+      for (int c = 0; c < 5; ++c)
+        if (c != cs) gl[w][c] = -gl[w][c];
     }
   if (p.entropy_fix > 0.0) {
     const Scalar delta = p.entropy_fix * a;
@@ -122,7 +142,8 @@ void roe_flux_jacobian(const RoeParams& p, const Prim<Scalar>& left, const Prim<
         const Scalar l = lam[w];
         const Scalar cl = l / delta;
         const Scalar cd = (0.5 - 0.5 * cl * cl) * p.entropy_fix;
-        for (int c = 0; c < 5; ++c) gl[w][c] = cl * gl[w][c] + cd * ga[c];
+        for (int c = 0; c < 5; ++c)
+          if (c != cs) gl[w][c] = cl * gl[w][c] + cd * ga[c];
         lam[w] = (l * l + delta * delta) / (2.0 * delta);
       }
   }
@@ -130,8 +151,9 @@ void roe_flux_jacobian(const RoeParams& p, const Prim<Scalar>& left, const Prim<
 
   // Wave strengths and their gradients with respect to R (gR) and to Δ = (Δρ, Δu, Δp) (gD).
   const Scalar inv_a2 = 1.0 / (a * a);
-  G gia2;
-  for (int c = 0; c < 5; ++c) gia2[c] = -2.0 * inv_a2 / a * ga[c];
+  G gia2{};
+  for (int c = 0; c < 5; ++c)
+    if (c != cs) gia2[c] = -2.0 * inv_a2 / a * ga[c];
   const Scalar ra = rho * a;
   const Scalar A1 = dp - ra * dun, A3 = dp + ra * dun;
   const Scalar s1 = l1 * A1 * 0.5 * inv_a2;
@@ -139,8 +161,9 @@ void roe_flux_jacobian(const RoeParams& p, const Prim<Scalar>& left, const Prim<
   const Scalar b2 = drho - dp * inv_a2;
   const Scalar s2 = l2 * b2;
   const Scalar s4 = l2 * rho;
-  G s1R, s2R, s3R, s4R;
+  G s1R{}, s2R{}, s3R{}, s4R{};
   for (int c = 0; c < 5; ++c) {
+    if (c == cs) continue;
     const Scalar gra = (c == 0 ? a : Scalar(0.0)) + rho * ga[c];  // ∇(ρ̃ã)
     s1R[c] = 0.5 * (gl[0][c] * A1 * inv_a2 - l1 * dun * gra * inv_a2 + l1 * A1 * gia2[c]);
     s3R[c] = 0.5 * (gl[2][c] * A3 * inv_a2 + l3 * dun * gra * inv_a2 + l3 * A3 * gia2[c]);
@@ -151,6 +174,7 @@ void roe_flux_jacobian(const RoeParams& p, const Prim<Scalar>& left, const Prim<
   s1D[4] = 0.5 * l1 * inv_a2;
   s3D[4] = 0.5 * l3 * inv_a2;
   for (int m = 0; m < 3; ++m) {
+    if (m == Span) continue;
     s1D[1 + m] = -0.5 * l1 * inv_a2 * ra * n[m];
     s3D[1 + m] = 0.5 * l3 * inv_a2 * ra * n[m];
   }
@@ -161,24 +185,35 @@ void roe_flux_jacobian(const RoeParams& p, const Prim<Scalar>& left, const Prim<
   const Scalar udut = dot3(u, dut);
 
   // dR[row][c] = ∂d_row/∂R_c, dD[row][c] = ∂d_row/∂Δ_c of |Ã|Δw (Eq. F.8).
-  std::array<G, 5> dR, dD;
+  std::array<G, 5> dR{}, dD{};
   for (int c = 0; c < 5; ++c) {
+    if (c == cs) continue;
     dR[0][c] = s1R[c] + s2R[c] + s3R[c];
     dD[0][c] = s1D[c] + s2D[c] + s3D[c];
   }
   for (int k = 0; k < 3; ++k) {
+    if (Span >= 0 && k == Span) {
+      // The span momentum row: ũ_s = n_s = Δu_s = 0 leave s₁ + s₂ + s₃ along ũ_s (the
+      // generic sum with its zero terms dropped, same order) and s₄ along Δu_s.
+      dR[1 + k][1 + k] = s1 + s2 + s3;
+      dD[1 + k][1 + k] = s4;
+      continue;
+    }
     const Scalar em = u[k] - a * n[k], ep = u[k] + a * n[k];
     for (int c = 0; c < 5; ++c) {
+      if (c == cs) continue;
       const Scalar guk = c == 1 + k ? Scalar(1.0) : Scalar(0.0);
       dR[1 + k][c] = s1R[c] * em + s1 * (guk - n[k] * ga[c]) + s2R[c] * u[k] + s2 * guk + s4R[c] * dut[k] +
                      s3R[c] * ep + s3 * (guk + n[k] * ga[c]);
       dD[1 + k][c] = s1D[c] * em + s2D[c] * u[k] + s3D[c] * ep;
     }
-    for (int m = 0; m < 3; ++m) dD[1 + k][1 + m] += s4 * ((k == m ? 1.0 : 0.0) - n[k] * n[m]);
+    for (int m = 0; m < 3; ++m)
+      if (m != Span) dD[1 + k][1 + m] += s4 * ((k == m ? 1.0 : 0.0) - n[k] * n[m]);
   }
   {
     const Scalar em = h - a * un, ep = h + a * un;
     for (int c = 0; c < 5; ++c) {
+      if (c == cs) continue;
       const Scalar gun = c >= 1 && c <= 3 ? Scalar(n[c - 1]) : Scalar(0.0);
       const Scalar gq2h = c >= 1 && c <= 3 ? u[c - 1] : Scalar(0.0);  // ∇(½|ũ|²)
       const Scalar gh = c == 4 ? Scalar(1.0) : Scalar(0.0);
@@ -188,7 +223,8 @@ void roe_flux_jacobian(const RoeParams& p, const Prim<Scalar>& left, const Prim<
                  s3R[c] * ep + s3 * (gh + gaun);
       dD[4][c] = s1D[c] * em + s2D[c] * (0.5 * q2) + s3D[c] * ep;
     }
-    for (int m = 0; m < 3; ++m) dD[4][1 + m] += s4 * (u[m] - un * n[m]);
+    for (int m = 0; m < 3; ++m)
+      if (m != Span) dD[4][1 + m] += s4 * (u[m] - un * n[m]);
   }
 
   // ∂R/∂w_L and ∂R/∂w_R: r = sqrt(ρ_R/ρ_L), ∂w_l/∂r = −w_l², ∂w_r/∂r = w_l².
@@ -206,21 +242,29 @@ void roe_flux_jacobian(const RoeParams& p, const Prim<Scalar>& left, const Prim<
   for (int row = 0; row < 5; ++row) {
     const G& R = dR[row];
     const G& D = dD[row];
-    Scalar dd_dr = 0.0;
-    for (int c = 1; c < 5; ++c) dd_dr += R[c] * dr[c];
     Scalar* jl = &jac_left[5 * row];
     Scalar* jr = &jac_right[5 * row];
+    if constexpr (Span >= 0)
+      if (row == cs) {  // only ∂/∂u_s: R and D along ũ_s and Δu_s, dr_s = w_l² Δu_s = 0
+        jl[cs] = half_mag * (R[cs] * wl - D[cs]);
+        jr[cs] = half_mag * (R[cs] * wr + D[cs]);
+        continue;
+      }
+    Scalar dd_dr = 0.0;
+    for (int c = 1; c < 5; ++c)
+      if (c != cs) dd_dr += R[c] * dr[c];
     jl[0] = half_mag * (R[0] * (0.5 * r) + dd_dr * r_rl + R[4] * wl * hl_rho - D[0]);
     jr[0] = half_mag * (R[0] * (0.5 * rho / right.rho) + dd_dr * r_rr + R[4] * wr * hr_rho + D[0]);
     for (int m = 0; m < 3; ++m) {
+      if (m == Span) continue;
       jl[1 + m] = half_mag * (R[1 + m] * wl + R[4] * wl * left.u[m] - D[1 + m]);
       jr[1 + m] = half_mag * (R[1 + m] * wr + R[4] * wr * right.u[m] + D[1 + m]);
     }
     jl[4] = half_mag * (R[4] * wl * hl_p - D[4]);
     jr[4] = half_mag * (R[4] * wr * hr_p + D[4]);
   }
-  add_physical_flux_jacobian(left, area, face_speed, gamma, 0.5, jac_left);
-  add_physical_flux_jacobian(right, area, face_speed, gamma, 0.5, jac_right);
+  add_physical_flux_jacobian<Scalar, Span>(left, area, face_speed, gamma, 0.5, jac_left);
+  add_physical_flux_jacobian<Scalar, Span>(right, area, face_speed, gamma, 0.5, jac_right);
 }
 
 }  // namespace rmdo::flow

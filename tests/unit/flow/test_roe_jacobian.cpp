@@ -151,6 +151,54 @@ TEST(RoeJacobian, EqualsDualOnRandomStatesCoveringEveryBranch) {
   }
 }
 
+// The 2-D mode's planar variant (Span = s: u_s = S_s = 0 exactly) skips the exact zero
+// products of the span derivatives and forms the span momentum row directly; its blocks are
+// the generic ones entry by entry (== : the same operations on the nonzero terms, in the same
+// order), on random planar states and faces covering every branch, for each span axis.
+template <int Span>
+void expect_planar_equals_generic() {
+  std::mt19937 rng(777 + Span);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int negative[3] = {0, 0, 0}, fixed[3] = {0, 0, 0};
+  const RoeParams p{1.4, 0.1};
+  for (int trial = 0; trial < 2000; ++trial) {
+    Prim<double> l;
+    l.rho = 1.0 + 0.4 * unit(rng);
+    for (int k = 0; k < 3; ++k) l.u[k] = k == Span ? 0.0 : 1.2 * unit(rng);
+    l.p = (1.0 + 0.4 * unit(rng)) / 1.4;
+    Prim<double> r = l;
+    r.rho *= 1.0 + 0.05 * unit(rng);
+    for (int k = 0; k < 3; ++k)
+      if (k != Span) r.u[k] += 0.05 * unit(rng);
+    r.p *= 1.0 + 0.05 * unit(rng);
+    std::array<double, 3> area{unit(rng), unit(rng), unit(rng)};
+    area[Span] = 0.0;
+    const double vs = trial % 4 == 0 ? 0.5 * unit(rng) : 0.0;
+    const auto b = branches(p, l, r, area, vs);
+    for (int w = 0; w < 3; ++w) {
+      negative[w] += b.negative[w];
+      fixed[w] += b.fixed[w];
+    }
+    FluxBlock<double> gl, gr, pl, pr;
+    roe_flux_jacobian(p, l, r, area, vs, gl, gr);
+    roe_flux_jacobian<double, Span>(p, l, r, area, vs, pl, pr);
+    for (int k = 0; k < 25; ++k) {
+      ASSERT_EQ(pl[k], gl[k]) << "span " << Span << " trial " << trial << " entry " << k;
+      ASSERT_EQ(pr[k], gr[k]) << "span " << Span << " trial " << trial << " entry " << k;
+    }
+  }
+  for (int w = 0; w < 3; ++w) {
+    EXPECT_GT(negative[w], 0) << "wave " << w;
+    EXPECT_GT(fixed[w], 0) << "wave " << w;
+  }
+}
+
+TEST(RoeJacobian, PlanarVariantEqualsTheGenericBlocks) {
+  expect_planar_equals_generic<0>();
+  expect_planar_equals_generic<1>();
+  expect_planar_equals_generic<2>();
+}
+
 // Largest block difference of two assembled Jacobians, relative to the largest entry.
 double assembled_difference(const BlockJacobian& a, const BlockJacobian& b) {
   double diff = 0.0, scale = 0.0;
