@@ -10,7 +10,8 @@
 # Environment: NACA_TE=modified|extended (section: the closed -0.1036 form of chord 1, default,
 # or the paper's own open-TE equation continued to its root at x = 1.00893), SMALLEST=64 (first
 # level), ITERATIONS=400 (cap per level), OUT=runs/naca0012-family, GRID_ARGS (more options of
-# `rotormdo grid airfoil`, e.g. --mirrored-split for grids mirror-symmetric about the chord).
+# `rotormdo grid airfoil`, e.g. --mirrored-split for grids mirror-symmetric about the chord),
+# FLOW_ARGS (more options of `rotormdo flow`, e.g. "--set solver.gmres_iterations=60").
 set -euo pipefail
 case_name=${1:?case name, e.g. m0.50-a1.25}
 largest=${2:-512}
@@ -36,10 +37,12 @@ for n in 64 128 256 512 1024; do
       --first-spacing "${spacing[$n]}" --around "$n" --layers "${layers[$n]}" --farfield 100 \
       --output "$out" --name "$name" > "$out/$name.grid.log"
   run="$out/$case_name-$name"
-  "$exe" flow "$here/$case_name.toml" --output "$run" --set grid.file="$PWD/$grid" \
+  case "$grid" in /*) grid_path=$grid ;; *) grid_path=$PWD/$grid ;; esac
+  # shellcheck disable=SC2086 # FLOW_ARGS is a list of options
+  "$exe" flow "$here/$case_name.toml" --output "$run" --set grid.file="$grid_path" \
       --set solver.method=newton-krylov --set solver.preconditioner=ilu0 --set solver.linear_iterations=10 \
       --set solver.cfl_max=1000 --set solver.ramp_iterations=20 --set solver.iterations="$iterations" \
-      --set solver.residual_drop_orders=10 > "$run.log" 2>&1 || true
+      --set solver.residual_drop_orders=10 ${FLOW_ARGS:-} > "$run.log" 2>&1 || true
   python3 - "$run/summary.json" "$n" "${layers[$n]}" >> "$csv" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1])); f = s["forces"]; n = int(sys.argv[2])

@@ -1,6 +1,9 @@
 // Verification: NACA0012 Euler, M = 0.5, α = 1.25° on the coarse 64×24 O-grid (default suite;
-// the 128×48 grid to 10 orders is tests/regression/flow, labelled slow). Reference: the
-// grid-converged Euler CL of Vassberg & Jameson (2010) ≈ 0.1765 (docs/verification.md, "Flow").
+// the 128×48 grid to 10 orders is tests/regression/flow, labelled slow). The reference is the
+// grid-converged Euler CL of Vassberg & Jameson (2010), 0.1798 (OVERFLOW, CFL3D) – 0.1803 (FLO82)
+// on their section (docs/verification.md, "NACA 0012 Euler against Vassberg & Jameson"); this
+// coarse grid is not compared with it: the test holds our own converged value (a regression
+// value, not a reference).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,11 +17,17 @@ TEST(Naca0012Euler, M050A125CoarseGridConvergesTenOrders) {
   const auto run = testing::run_naca(64, 24, 3000);
   EXPECT_EQ(run.result.status, SolveStatus::converged);
   EXPECT_GE(run.result.orders_dropped, 10.0);
-  // 64×24 is coarse (CL 0.1617 there against 0.1759 on 128×48; 0.1732 on the mirrored
-  // split): the band says the lift is
-  // that of this airfoil at this incidence (thin-airfoil/Prandtl–Glauert gives 0.158), not
-  // grid convergence; CD is the spurious entropy drag of the grid, small and positive.
-  EXPECT_NEAR(run.forces.cl, 0.1765, 0.02);
+  // Regression value: our 10-order CL on this grid, 0.161739 (the Newton–Krylov test below
+  // converges to the same to 2e-6). 64×24 is coarse (0.1759 on 128×48, 0.1732 on the mirrored
+  // split, V&J's continuum 0.1798–0.1803 on their own section, ~0.9 % more lift than ours), so
+  // the value measures nothing against V&J; 2e-4 (0.12 %) allows for the 1e-10 residual left and
+  // for changes that leave the discretisation alone (ordering, linear solvers), not for a
+  // changed scheme. Physical sanity: between the Prandtl–Glauert thin-airfoil 0.158 and the
+  // continuum value, the family converges from below. CD is the spurious entropy drag of the
+  // grid, small and positive.
+  EXPECT_NEAR(run.forces.cl, 0.161739, 2e-4);
+  EXPECT_GT(run.forces.cl, 0.158);
+  EXPECT_LT(run.forces.cl, 0.1798);
   EXPECT_GT(run.forces.cd, 0.0);
   EXPECT_LT(run.forces.cd, 0.01);
 }
