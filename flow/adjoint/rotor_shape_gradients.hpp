@@ -49,26 +49,30 @@ void add_face_speed_coordinate_adjoint(const grids::Mesh& mesh, const FlowGeomet
 void add_rotor_output_geometry_gradient(const RotorOutputFunction& f, const RotorOutputContext& ctx,
                                         std::span<const double> q, GeometryAdjoint& bar);
 
-/// x̄_f = ∂f/∂X + ψᵀ dR/dX (3 per node, Eq. AR.12): `lin` linearises ctx's rotating-frame
-/// residual (its face-speed blocks give (∂R/∂s)ᵀψ). InputError for partitioned grids, viscous
-/// runs, and a limited second-order residual whose limiter the primal froze (the grid
-/// sensitivities evaluate the limiter at the converged state).
+/// x̄_f = ∂f/∂X + ψᵀ dR/dX (3 per node, Eqs. AR.10–AR.12): `lin` linearises ctx's rotating-frame
+/// residual (its face-speed blocks give (∂R/∂s)ᵀψ). A limited residual with
+/// ResidualParams::freeze_limiter takes the primal's frozen values (`frozen_limiter`, 10 per
+/// edge, required then); otherwise the limiter is evaluated at q and held. InputError for
+/// partitioned grids and viscous runs.
 std::vector<double> rotor_coordinate_sensitivity(const grids::Mesh& mesh, const LinearisedResidual& lin,
                                                  const RotorAdjointContext& ctx, const RotorOutputFunction& f,
-                                                 std::span<const double> q, std::span<const double> psi);
+                                                 std::span<const double> q, std::span<const double> psi,
+                                                 const std::vector<double>* frozen_limiter = nullptr);
 
 /// Shape gradients of every function from its adjoint (rotor_adjoint_gradients(...).adjoints).
 ShapeGradients rotor_shape_gradients(const grids::Mesh& mesh, const LinearisedResidual& lin,
                                      const RotorAdjointContext& ctx, std::span<const double> q,
                                      const std::vector<RotorOutputFunction>& functions,
                                      const std::vector<std::vector<double>>& adjoints,
-                                     const grids::shape::SurfaceToVolume& chain, std::span<const double> design);
+                                     const grids::shape::SurfaceToVolume& chain, std::span<const double> design,
+                                     const std::vector<double>* frozen_limiter = nullptr);
 
 /// dR/dX δX (5 per node) of the rotating-frame residual: held face speeds (Dual<1> geometry),
 /// the face-speed change ∂R/∂s (∂s/∂X δX), the source's volume change (Eq. AR.13).
 void rotor_residual_coordinate_tangent(const grids::Mesh& mesh, const LinearisedResidual& lin,
                                        const RotorAdjointContext& ctx, std::span<const double> q,
-                                       std::span<const double> dx, std::span<double> out);
+                                       std::span<const double> dx, std::span<double> out,
+                                       const std::vector<double>* frozen_limiter = nullptr);
 
 /// ∂f/∂X δX of every function (Dual<1> coordinates).
 std::vector<double> rotor_output_coordinate_tangent(const grids::Mesh& mesh, const RotorAdjointContext& ctx,
@@ -76,14 +80,15 @@ std::vector<double> rotor_output_coordinate_tangent(const grids::Mesh& mesh, con
                                                     const std::vector<RotorOutputFunction>& functions,
                                                     std::span<const double> dx);
 
-/// df/dD_v of every function by the tangent (one linear solve, Eq. AR.14).
+/// df/dD_v of every function by the tangent (one linear solve, Eq. AR.13).
 std::vector<double> rotor_shape_tangent(FlowLinearSolver& solver, const grids::Mesh& mesh,
                                         const RotorAdjointContext& ctx, std::span<const double> q,
                                         const std::vector<RotorOutputFunction>& functions,
                                         const grids::shape::SurfaceToVolume& chain, std::span<const double> design,
-                                        int variable, LinearSolveResult* solve = nullptr);
+                                        int variable, LinearSolveResult* solve = nullptr,
+                                        const std::vector<double>* frozen_limiter = nullptr);
 
-/// Complex step of the whole rotating-frame solve with respect to the coordinates: x complex
+/// Complex step of the whole rotating-frame solve with respect to the coordinates (Eq. AR.14): x complex
 /// (Re x = the coordinates ctx's geometry was built from, Im x = params.step · δX, e.g.
 /// SurfaceToVolume::coordinates of a complex design), so the metrics, the face speeds, the
 /// source volumes, the moment arms and the wall areas all carry the step; the complex residual

@@ -8,7 +8,8 @@
 //    against central differences of the primal's own pieces on the moved grid
 //    (build_flow_geometry, rotating_frame_face_speeds, compute_residual,
 //    add_rotating_frame_source, rotor_output_coefficients);
-//  - ⟨x̄_f, δX⟩ (rotor_coordinate_sensitivity) = ψᵀ dR/dX δX + ∂f/∂X δX.
+//  - ⟨x̄_f, δX⟩ (rotor_coordinate_sensitivity) = ψᵀ dR/dX δX + ∂f/∂X δX;
+//  - the same with a van Albada limiter frozen at values other than those of the state.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -145,7 +146,7 @@ std::unique_ptr<Setup> setup(BoxElements el, int order) {
 
 /// The rotating-frame residual (+ source) and the coefficients of the primal at X + t δX.
 void primal_at(const Setup& s, std::span<const double> dx, double t, std::vector<double>& r,
-               std::array<double, n_rotor_coefficients>& c) {
+               std::array<double, n_rotor_coefficients>& c, const std::vector<double>* limiter) {
   grids::Mesh m = s.mesh;
   for (std::size_t i = 0; i < m.coords.size(); ++i)
     for (int d = 0; d < 3; ++d) m.coords[i][d] += t * dx[3 * i + d];
@@ -154,6 +155,7 @@ void primal_at(const Setup& s, std::span<const double> dx, double t, std::vector
   ResidualParams p = s.ctx.outputs.flow.residual;
   p.ale = &speeds;
   ResidualWorkspace<double> ws;
+  if (limiter) ws.limiter = *limiter;
   r.assign(s.q.size(), 0.0);
   compute_residual<double>(g, p, s.q, r, ws);
   add_rotating_frame_source<double>(g, s.ctx.frame.omega_vector(), s.q, r);
@@ -169,14 +171,28 @@ std::vector<RotorOutputFunction> functions() {
           {"composite", {{RotorCoefficient::ct, 3.0, 0.01, 2.0}, {RotorCoefficient::cq, -2.0, 0.0, 1.0}}}};
 }
 
-void check_residual_and_outputs(BoxElements el, int order) {
+/// With `frozen`: van Albada, its values frozen at 0.9× those of q (so that a limiter
+/// re-evaluated at q would differ), as a primal that froze its limiter earlier leaves them.
+void check_residual_and_outputs(BoxElements el, int order, bool frozen = false) {
   const auto s = setup(el, order);
   const auto dx = random_vector(3 * s->mesh.coords.size(), 21);
   ResidualWorkspace<double> ws;
+  std::vector<double> limiter;
+  const std::vector<double>* lim = nullptr;
+  if (frozen) {
+    auto& rp = s->ctx.outputs.flow.residual;
+    rp.reconstruction.limiter = Limiter::van_albada;
+    std::vector<double> r(s->q.size());
+    compute_residual<double>(s->geom, rp, s->q, r, ws);
+    for (auto& x : ws.limiter) x *= 0.9;
+    limiter = ws.limiter;
+    lim = &limiter;
+    rp.freeze_limiter = true;
+  }
   const LinearisedResidual lin(s->geom, s->ctx.outputs.flow.residual, s->q, ws, true, {},
                                s->ctx.frame.omega_vector());
   std::vector<double> drdx(s->q.size());
-  rotor_residual_coordinate_tangent(s->mesh, lin, s->ctx, s->q, dx, drdx);
+  rotor_residual_coordinate_tangent(s->mesh, lin, s->ctx, s->q, dx, drdx, lim);
   const auto fns = functions();
   const auto dfdx = rotor_output_coordinate_tangent(s->mesh, s->ctx, s->q, fns, dx);
   // Central differences of the primal pieces, h = 1e-6: truncation ~h² ≈ 1e-12, round-off
@@ -184,8 +200,8 @@ void check_residual_and_outputs(BoxElements el, int order) {
   const double h = 1e-6;
   std::vector<double> rp, rm;
   std::array<double, n_rotor_coefficients> cp, cm;
-  primal_at(*s, dx, h, rp, cp);
-  primal_at(*s, dx, -h, rm, cm);
+  primal_at(*s, dx, h, rp, cp, lim);
+  primal_at(*s, dx, -h, rm, cm, lim);
   double worst = 0.0, scale = 0.0;
   for (std::size_t k = 0; k < drdx.size(); ++k) {
     const double fd = (rp[k] - rm[k]) / (2.0 * h);
@@ -204,7 +220,7 @@ void check_residual_and_outputs(BoxElements el, int order) {
   const auto psi = random_vector(s->q.size(), 22);
   const double psir = dot(psi, drdx);
   for (std::size_t k = 0; k < fns.size(); ++k) {
-    const auto xbar = rotor_coordinate_sensitivity(s->mesh, lin, s->ctx, fns[k], s->q, psi);
+    const auto xbar = rotor_coordinate_sensitivity(s->mesh, lin, s->ctx, fns[k], s->q, psi, lim);
     const double lhs = dot(xbar, dx), rhs = psir + dfdx[k];
     std::printf("%s: <xbar, dX> %+.14e, psi dR/dX dX + df/dX dX rel %.2e\n", fns[k].name.c_str(), lhs, rel(lhs, rhs));
     EXPECT_LE(rel(lhs, rhs), 1e-12) << fns[k].name << ": " << lhs << " vs " << rhs;
@@ -219,15 +235,17 @@ TEST(RotorGridSensitivity, FirstOrderTetBoxResidualOutputsAndAdjoint) {
   check_residual_and_outputs(BoxElements::tetra, 1);
 }
 
-TEST(RotorGridSensitivity, RefusesAFrozenLimiter) {
+TEST(RotorGridSensitivity, FrozenVanAlbadaMixedBoxResidualOutputsAndAdjoint) {
+  check_residual_and_outputs(BoxElements::mixed, 2, true);
+}
+
+TEST(RotorGridSensitivity, AFrozenLimiterNeedsItsValues) {
   auto s = setup(BoxElements::hexa, 2);
   s->ctx.outputs.flow.residual.reconstruction.limiter = Limiter::van_albada;
+  ResidualWorkspace<double> ws;
+  const LinearisedResidual lin(s->geom, s->ctx.outputs.flow.residual, s->q, ws, true, {}, s->ctx.frame.omega_vector());
   s->ctx.outputs.flow.residual.freeze_limiter = true;
   const auto psi = random_vector(s->q.size(), 3);
-  ResidualWorkspace<double> ws;
-  ResidualParams live = s->ctx.outputs.flow.residual;
-  live.freeze_limiter = false;
-  const LinearisedResidual lin(s->geom, live, s->q, ws, true, {}, s->ctx.frame.omega_vector());
   EXPECT_THROW(rotor_coordinate_sensitivity(s->mesh, lin, s->ctx, functions()[0], s->q, psi), InputError);
 }
 
