@@ -1,10 +1,12 @@
 #include "coupling/hover_cfd.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include "core/errors.hpp"
 #include "coupling/tight_rotor.hpp"
+#include "coupling/wall_traction.hpp"
 #include "core/mpi_comm.hpp"
 #include "flow/gas.hpp"
 #include "flow/rotating_frame_solver.hpp"
@@ -124,6 +126,20 @@ CfdLoads HoverCfd::solve(int iteration) {
     const double ke = 0.5 * (q[1] * q[1] + q[2] * q[2] + q[3] * q[3]) / q[0];
     dp[i] = (gamma - 1.0) * (q[4] - ke) - 1.0 / gamma;
   }
+  // Viscous runs add the wall shear stress of the flow's own wall discretisation (C.40–C.42):
+  // the node gradients of this state, as the solver's skin-friction integral forms them.
+  std::vector<std::array<double, 9>> stress;
+  if (params_.residual.viscous.enabled) {
+    flow::ResidualWorkspace<double> ws;
+    std::vector<double> r(state_.size());
+    flow::compute_residual<double>(geometry, params_.residual, state_, r, ws);
+    std::vector<Index> wall;
+    for (const auto& tris : blade_tris_)
+      for (const auto& t : tris) wall.insert(wall.end(), t.begin(), t.end());
+    std::sort(wall.begin(), wall.end());
+    wall.erase(std::unique(wall.begin(), wall.end()), wall.end());
+    stress = wall_viscous_stress(params_.residual, ws, wall);
+  }
   const double force_scale = params_.density * params_.speed_of_sound * params_.speed_of_sound * params_.grid_unit_m;
   const double moment_scale = force_scale * params_.grid_unit_m;
   const int n_st = static_cast<int>(strips_.front().size());
@@ -133,7 +149,7 @@ CfdLoads HoverCfd::solve(int iteration) {
   for (int b = 0; b < nb; ++b) {
     const auto bs = static_cast<std::size_t>(b);
     const auto stations = transfer_stations(beams_[bs], strips_[bs], u[bs]);
-    auto loads = pressure_section_loads(mesh_.coords, blade_tris_[bs], dp, stations);  // the tight CFD's slicing path
+    auto loads = wall_section_loads(mesh_.coords, blade_tris_[bs], dp, stress, stations);  // Euler: the tight CFD's path
     for (int k = 0; k < n_st; ++k) {
       auto& l = loads[static_cast<std::size_t>(k)];
       for (int d = 0; d < 3; ++d) {

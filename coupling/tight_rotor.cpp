@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "core/errors.hpp"
+#include "coupling/wall_traction.hpp"
 
 namespace rmdo::coupling {
 
@@ -265,13 +266,45 @@ TightCfdStep RotorTightCfd::loads_at(const std::vector<BeamState<double>>& u) {
     dp[i] = (gamma - 1.0) * (qi[4] - ke) - 1.0 / gamma;
     xr[i] = grids::deformation::rotate_azimuth(motion_->frame(), x[i], -psi);
   }
+  // Viscous runs add the wall shear stress (C.40–C.42) from the node gradients of this state on
+  // the current grid, turned back by the azimuth with the coordinates: τ' = Q τ Qᵀ.
+  std::vector<std::array<double, 9>> stress;
+  const auto& rp = driver_.flow_case().residual;
+  if (rp.viscous.enabled) {
+    flow::ResidualWorkspace<double> ws;
+    std::vector<double> r(q.size());
+    flow::compute_residual<double>(driver_.geometry(), rp, q, r, ws);
+    std::vector<Index> wall;
+    for (const auto& tris : blade_tris_)
+      for (const auto& t : tris) wall.insert(wall.end(), t.begin(), t.end());
+    std::sort(wall.begin(), wall.end());
+    wall.erase(std::unique(wall.begin(), wall.end()), wall.end());
+    stress = wall_viscous_stress(rp, ws, wall);
+    const auto& hub = motion_->frame().hub;
+    std::array<double, 9> Q{};  // columns: the unit vectors turned back by ψ
+    for (int c = 0; c < 3; ++c) {
+      grids::Point e = hub;
+      e[static_cast<std::size_t>(c)] += 1.0;
+      const auto t = grids::deformation::rotate_azimuth(motion_->frame(), e, -psi);
+      for (int k = 0; k < 3; ++k) Q[static_cast<std::size_t>(3 * k + c)] = t[static_cast<std::size_t>(k)] - hub[static_cast<std::size_t>(k)];
+    }
+    for (const Index i : wall) {
+      auto& tau = stress[static_cast<std::size_t>(i)];
+      std::array<double, 9> t{};
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b)
+          for (int k = 0; k < 3; ++k)
+            for (int l = 0; l < 3; ++l) t[3 * a + b] += Q[3 * a + k] * tau[3 * k + l] * Q[3 * b + l];
+      tau = t;
+    }
+  }
   const double force_scale = params_.density * params_.speed_of_sound * params_.speed_of_sound * params_.grid_unit_m;
   const double moment_scale = force_scale * params_.grid_unit_m;
   TightCfdStep out;
   out.loads.resize(u.size());
   for (std::size_t b = 0; b < u.size(); ++b) {
     const auto stations = transfer_stations(beams_[b], strips_[b], u[b]);
-    const auto loads = pressure_section_loads(xr, blade_tris_[b], dp, stations);
+    const auto loads = wall_section_loads(xr, blade_tris_[b], dp, stress, stations);
     for (const auto& l : loads) {
       std::array<double, 6> f{};
       for (std::size_t d = 0; d < 3; ++d) {
