@@ -224,6 +224,13 @@ void declare_motion_keys(ConfigSchema& schema) {
            "rotor: Young's modulus of the grid deformation (uniform, 1/V or 1/wall distance)");
   s.real("deformation_tolerance", 1e-6, "rotor: relative GMRES tolerance of the deformation solve")
       .range(1e-14, 1e-2);
+  s.boolean("rigid_blade_region", false,
+            "rotor: the grid within rigid_blade_distance of each blade (outboard of its root) moves with the blade's "
+            "rigid part (least-squares pitch, flap, lag), the elasticity takes the rest; false: elasticity alone");
+  s.real("rigid_blade_distance", 0.0,
+         "rotor: size of the rigid region around each blade; 0: 0.2 x the smallest distance between two blades")
+      .min(0.0)
+      .units("grid");
   // pitch-plunge
   s.real("pitch_mean_deg", 0.0, "pitch-plunge: mean pitch angle, nose up positive about `axis`").units("deg");
   s.real("pitch_amplitude_deg", 0.0, "pitch-plunge: amplitude of alpha(t) = mean + amplitude sin(omega t)")

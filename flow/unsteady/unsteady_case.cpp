@@ -134,6 +134,8 @@ MotionSpec read_motion_spec(const Config& cfg, double rotor_rate, double sense, 
     auto& d = m.deformation;
     d.elasticity.stiffness = grids::deformation::parse_stiffness_model(cfg.get<std::string>("motion.stiffness"));
     d.gmres.relative_tolerance = cfg.get<double>("motion.deformation_tolerance");
+    m.rigid_region.enabled = cfg.get<bool>("motion.rigid_blade_region");
+    m.rigid_region.inner = cfg.get<double>("motion.rigid_blade_distance");
     return m;
   }
   if (type == "pitch-plunge") {

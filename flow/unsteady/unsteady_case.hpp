@@ -33,6 +33,7 @@ struct MotionSpec {
   std::vector<std::string> blade_patches;
   grids::deformation::BladeArticulation articulation;
   grids::deformation::DeformationSolverParams deformation;
+  grids::deformation::RigidBladeRegion rigid_region;  ///< rotor: [motion] rigid_blade_region, _distance
 };
 
 /// Outputs and controls of an unsteady run besides DualTimeParams.

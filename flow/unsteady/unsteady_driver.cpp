@@ -64,7 +64,8 @@ void UnsteadyDriver::setup() {
     case MotionType::table: motion_ = rigid_history_grid_motion(m.table, reference); break;
     case MotionType::rotor: {
       rotor_ = std::make_unique<grids::deformation::RotorGridMotion>(comm_, grid_.dm, m.rotor_frame, m.blade_patches,
-                                                                      std::vector<double>{}, m.deformation);
+                                                                      std::vector<double>{}, m.deformation,
+                                                                      m.rigid_region);
       const double omega = std::abs(m.rotation.omega);  // the sense is the frame's
       motion_ = [rotor = rotor_.get(), articulation = m.articulation, omega](double t,
                                                                               std::vector<grids::Point>& coords) {

@@ -5,6 +5,7 @@
 // Caradonna-Tung grid, and bad [motion] input refused with exit 2 naming the key.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <numbers>
 #include <sstream>
@@ -171,6 +172,22 @@ TEST(CliFlowUnsteadyMotion, RotorArticulationOnTheTinyRotorGrid) {
   const auto summary = nlohmann::json::parse(std::ifstream(dir / "run" / "summary.json"));
   EXPECT_NEAR(summary.at("forces").at("CT").get<double>(), ct_last, 1e-9 * std::abs(ct_last));  // CSV digits
   EXPECT_TRUE(summary.at("window").at("averages").contains("CT"));
+  // The rigid blade regions (U.17–U.19): the same blade surfaces, the grid around them moved
+  // with each blade's rigid part; the loads change only through the volume grid (measured
+  // 2.2e-4 relative in CT here), a negative region size is refused naming the key.
+  r = run_rotormdo(base + " --set motion.type=rotor --set motion.pitch_deg=[1.0,2.0,-1.0]"
+                          " --set motion.flap_deg=[0.5,0.0,1.0] --set motion.rigid_blade_region=true --output " +
+                   (dir / "rigid").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto rigid = nlohmann::json::parse(std::ifstream(dir / "rigid" / "summary.json"));
+  const double ct_rigid = rigid.at("forces").at("CT").get<double>();
+  std::printf("CT elasticity alone %.8e, rigid blade regions %.8e\n", ct_last, ct_rigid);
+  EXPECT_NE(ct_rigid, ct_last);  // the option reaches the grid motion
+  EXPECT_NEAR(ct_rigid, ct_last, 1e-2 * std::abs(ct_last));
+  r = run_rotormdo(base + " --set motion.type=rotor --set motion.rigid_blade_region=true"
+                          " --set motion.rigid_blade_distance=-1 --output " + (dir / "bad").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("rigid_blade_distance"), std::string::npos) << r.output;
 }
 
 TEST(CliFlowUnsteadyMotion, BadMotionInputExitsTwoNamingTheKey) {
