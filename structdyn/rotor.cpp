@@ -542,10 +542,7 @@ void RotorAnalysis<Scalar>::step() {
   }
   replacement_.clear();
   last_iterations_ = 0;
-  for (auto& bl : blades_) {
-    bl->integ.step(bl->ga, h);
-    last_iterations_ += bl->ga.last_iterations;
-  }
+  for (auto& bl : blades_) step_blade(*bl, h, 0);
   t_ += h;
   ++steps_;
   const double r = def_.aero.radius;
@@ -553,6 +550,24 @@ void RotorAnalysis<Scalar>::step() {
   inflow_loads_ = tot.inflow;
   if (def_.flight.inflow == InflowModel::pitt_peters) advance_pitt_peters(def_.omega * h);
   update_hub_loads();
+}
+
+template <class Scalar>
+void RotorAnalysis<Scalar>::step_blade(Blade& bl, double h, int depth) {
+  // A step whose Newton does not converge (the blade's state untouched: GeneralizedAlpha::step
+  // commits only a converged step) is taken again as two half steps under the same loads,
+  // down to h/8. Measured: the tiny C8534 CA's third coupled trim (θ₀ ≈ 19°, Δf of the
+  // second exchange) stopped at 5° steps ("generalised-alpha: Newton did not converge in 20
+  // iterations") a revolution into its march.
+  try {
+    bl.integ.step(bl.ga, h);
+    last_iterations_ += bl.ga.last_iterations;
+  } catch (const AnalysisError&) {
+    if (depth >= 3) throw;
+    ++substeps_;
+    step_blade(bl, 0.5 * h, depth + 1);
+    step_blade(bl, 0.5 * h, depth + 1);
+  }
 }
 
 template <class Scalar>

@@ -149,6 +149,8 @@ class RotorAnalysis {
   /// 1/8 or 0 where the static problem under the full airloads has no equilibrium that the
   /// start's passes reach (forward flight at high collective; the constructor's comment).
   double start_load_factor() const { return start_load_factor_; }
+  /// How many blade steps so far were split into half steps (step(): Newton not converged at h).
+  int split_steps() const { return substeps_; }
   /// Blade 0 outputs (value part).
   BladeSnapshot snapshot() const;
   const BeamModel& blade_model() const { return *model_; }
@@ -212,6 +214,8 @@ class RotorAnalysis {
                               const std::vector<aero::SectionalLoad<Scalar>>* sectional,
                               std::vector<aero::SectionalLoad<Scalar>>* applied, LiftingLineTotals* ll) const;
   void update_hub_loads();
+  /// One generalised-alpha step of h, else two of h/2 (recursively, down to h/8).
+  void step_blade(Blade& bl, double h, int depth);
   /// One step Δτ = Ω h of the Pitt–Peters state with the last step's inflow loads (Eq. LL.24).
   void advance_pitt_peters(double dtau);
 
@@ -229,6 +233,7 @@ class RotorAnalysis {
   Scalar lambda0_ = 0.0;   ///< mean induced + free inflow
   Scalar ct_lagged_ = 0.0;
   double start_load_factor_ = 1.0;
+  int substeps_ = 0;
   aero::InflowField<Scalar> pitt_peters_;  ///< Pitt–Peters state (λ_f, λ₀, λ_s, λ_c)
   aero::InflowLoads<Scalar> inflow_loads_;
   HubLoads<Scalar> hub_;

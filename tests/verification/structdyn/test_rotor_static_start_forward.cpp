@@ -14,6 +14,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <memory>
 #include <numbers>
 #include <string>
@@ -153,6 +155,51 @@ TEST(RotorStaticStartForward, HighCollectiveOfTheThirdTrimStartsAndMarches) {
       EXPECT_GT(ra->hub_loads().ct, 0.0) << "table " << with_delta;
     }
   }
+}
+
+// The full Δf (all six components, 12 azimuths x 12 airstations, section frame) of the tiny
+// forward loose coupling's second exchange (tests/data/coupling/c8534_tiny_exchange2_delta_airloads.csv:
+// airloads_iterations.csv rows CoupIt = 2, columns *_dF, of `rotormdo couple forward-c8534-tiny.toml
+// --mode loose --set time.step_deg=30 --set time.subiterations=3`, session 6). The third trim's
+// first march, at iteration 1's controls under this table, stopped a revolution in
+// ("generalised-alpha: Newton did not converge in 20 iterations at t = 0.274", 5° steps); the
+// march now takes such a step as two half steps (RotorAnalysis::step_blade).
+aero::DeltaAirloads exchange2_delta(int n_blades) {
+  std::ifstream in(std::string(RMDO_TEST_DATA_DIR) + "/coupling/c8534_tiny_exchange2_delta_airloads.csv");
+  EXPECT_TRUE(in.good());
+  aero::DeltaAirloads d(n_blades, 12, 12);
+  std::string line;
+  std::getline(in, line);  // header
+  int rows = 0;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::string cell;
+    std::vector<double> v;
+    while (std::getline(ss, cell, ',')) v.push_back(std::stod(cell));
+    EXPECT_EQ(v.size(), 8u);
+    for (int b = 0; b < n_blades; ++b)
+      for (int c = 0; c < 6; ++c) d.at(b, static_cast<int>(v[1]), static_cast<int>(v[0]))(c) = v[2 + c];
+    ++rows;
+  }
+  EXPECT_EQ(rows, 144);
+  return d;
+}
+
+TEST(RotorStaticStartForward, ThirdTrimsMarchUnderTheSecondExchangeRunsTwoRevolutions) {
+  RotorDefinition rotor = c8534_tiny_ca(false);
+  rotor.delta_airloads = exchange2_delta(rotor.n_blades);
+  const Controls<double> c{18.9244 * deg, 1.6035 * deg, -9.8182 * deg};
+  RotorAnalysis<double> ra(rotor, c);
+  EXPECT_EQ(ra.start_load_factor(), 1.0);
+  for (int k = 0; k < 2 * rotor.steps_per_rev; ++k) {
+    ASSERT_NO_THROW(ra.step()) << "step " << k;
+    ASSERT_TRUE(std::isfinite(ra.hub_loads().ct)) << "step " << k;
+  }
+  // A lifting rotor, not a run-away blade (measured C_T 8.50e-3 at the end of revolution 2;
+  // the trim's target 6.69e-3).
+  EXPECT_GT(ra.hub_loads().ct, 0.5 * 6.69e-3);
+  EXPECT_LT(ra.hub_loads().ct, 2.0 * 6.69e-3);
+  EXPECT_GT(ra.split_steps(), 0);  // the steps that stopped before (37 of 576 blade steps measured)
 }
 
 }  // namespace
