@@ -106,6 +106,15 @@ void run_loose(const CoupleArgs& args, ExitStatus& status) {
   lp.max_iterations = cfg.get<int>("coupling.max_iterations");
   lp.control_tolerance_deg = cfg.get<double>("coupling.control_tolerance_deg");
   lp.thrust_tolerance = cfg.get<double>("coupling.thrust_tolerance");
+  // A limiter held across hover solves needs the Newton-Krylov phase that freezes it (a
+  // point-implicit update of a frozen limiter diverges on the hover grid): say so before the grid.
+  const int limiter_solves = cfg.get<int>("coupling.cfd_limiter_solves");
+  RMDO_CHECK(limiter_solves == 0 || (fc.solver.newton.enabled && fc.solver.newton.freeze_limiter &&
+                                     fc.residual.reconstruction.limiter != flow::Limiter::none),
+             InputError,
+             args.case_file << ": [coupling] cfd_limiter_solves = " << limiter_solves
+                            << " needs [solver] limiter = \"van-albada\" or \"venkatakrishnan\", method = "
+                               "\"newton-krylov\" and newton_freeze_limiter = true");
   const auto r_out = cfg.get<std::vector<double>>("coupling.airloads_radii");
   for (double r : r_out)
     RMDO_CHECK(r > 0.0 && r <= 1.0, InputError,
@@ -129,6 +138,7 @@ void run_loose(const CoupleArgs& args, ExitStatus& status) {
   hp.rotor.chord = chord;
   hp.first_iterations = cfg.get<int>("coupling.cfd_iterations_first");
   hp.later_iterations = cfg.get<int>("coupling.cfd_iterations");
+  hp.limiter_solves = limiter_solves;
   hp.density = rho;
   hp.speed_of_sound = a_inf;
   hp.grid_unit_m = unit;

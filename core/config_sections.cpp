@@ -383,6 +383,10 @@ void declare_coupling_keys(ConfigSchema& schema) {
   s.integer("cfd_iterations_first", 400, "Loose coupling (hover): flow iterations of the first solve").range(1, 1e9);
   s.integer("cfd_iterations", 200, "Loose coupling (hover): flow iterations of each later solve (restarted)")
       .range(1, 1e9);
+  s.integer("cfd_limiter_solves", 0,
+            "Loose coupling (hover): solves that freeze the limiter anew when Newton-Krylov starts; later solves keep "
+            "the last frozen values (one operator to converge on; needs [solver] method = newton-krylov). 0: off")
+      .range(0, 1000);
   s.real("target_ct_over_sigma", optional_key, "Trim target C_T / sigma (needs [rotor] chord)").greater_than(0.0);
   s.real("target_ct", optional_key, "Trim target C_T").greater_than(0.0).conflicts_with("coupling.target_ct_over_sigma");
   s.real("start_theta0_deg", 8.0, "Collective the first CA trim starts from").range(-30.0, 40.0).units("deg");

@@ -9,6 +9,7 @@
 #include "coupling/wall_traction.hpp"
 #include "core/mpi_comm.hpp"
 #include "flow/gas.hpp"
+#include "flow/reconstruction.hpp"
 #include "flow/rotating_frame_solver.hpp"
 
 namespace rmdo::coupling {
@@ -42,6 +43,16 @@ HoverCfd::HoverCfd(grids::Mesh mesh, const grids::rotor::BladeGeometry<double>& 
   RMDO_CHECK(params_.first_iterations >= 1 && params_.later_iterations >= 1, InputError,
              "coupling: cfd iterations must be >= 1, got " << params_.first_iterations << ", "
                                                            << params_.later_iterations);
+  RMDO_CHECK(params_.limiter_solves >= 0, InputError,
+             "coupling: [coupling] cfd_limiter_solves must be >= 0, got " << params_.limiter_solves);
+  RMDO_CHECK(params_.limiter_solves == 0 || (params_.solver.newton.enabled && params_.solver.newton.freeze_limiter &&
+                                             params_.residual.reconstruction.limiter != flow::Limiter::none),
+             InputError,
+             "coupling: [coupling] cfd_limiter_solves = "
+                 << params_.limiter_solves
+                 << " holds a frozen limiter across solves: it needs [solver] limiter (van-albada or venkatakrishnan), "
+                    "method = \"newton-krylov\" and newton_freeze_limiter = true (a point-implicit update of a frozen "
+                    "limiter diverges on the hover grid)");
   const int nb = map_.n_blades;
   RMDO_CHECK(nb == params_.rotor.n_blades && nb == ca_.rotor().n_blades, InputError,
              "coupling: blade counts differ: grid/rotor " << params_.rotor.n_blades << ", CA " << ca_.rotor().n_blades
@@ -102,8 +113,12 @@ CfdLoads HoverCfd::solve(int iteration) {
   frame.origin = params_.rotor.hub;
   frame.axis = params_.rotor.axis;
   frame.omega = params_.rotor.tip_mach / params_.rotor.radius;
+  ++solves_;
+  // Solves after the `limiter_solves`-th keep its frozen limiter: Newton–Krylov at once.
+  const bool hold = params_.limiter_solves > 0 && solves_ > params_.limiter_solves && !held_limiter_.empty();
   flow::SolverParams sp = params_.solver;
   sp.max_iterations = state_.empty() ? params_.first_iterations : params_.later_iterations;
+  if (hold) sp.newton.switch_orders = 0.0;
   flow::ForceParams fp;
   fp.moment_point = params_.rotor.hub;
   flow::RotatingFrameSolver hover(geometry, mesh_, params_.residual, sp, fp, frame, comm);
@@ -111,10 +126,19 @@ CfdLoads HoverCfd::solve(int iteration) {
     hover.solver().initialise_freestream();
   } else {
     hover.solver().state() = state_;
+    // The free-stream start's ‖R⁰‖₂ stays the reference: residual_drop_orders and the Newton
+    // switch mean the same level in every exchange (a warm start's own R⁰ is orders smaller).
+    flow::SolverProgress p;
+    p.r0 = r0_;
+    hover.solver().set_progress(p);
   }
+  if (hold) hover.solver().freeze_limiter(held_limiter_);
   const auto result = hover.solver().solve([&](const flow::IterationRecord& r) {
     if (on_flow_iteration_) on_flow_iteration_(iteration, r);
   });
+  if (solves_ == 1) r0_ = hover.solver().progress().r0;
+  if (params_.limiter_solves > 0 && solves_ <= params_.limiter_solves && hover.solver().limiter_frozen())
+    held_limiter_ = hover.solver().limiter_values();
   state_ = hover.solver().state();
   const auto rc = flow::rotor_coefficients(hover.solver().forces(), fp, params_.rotor);
 

@@ -8,7 +8,8 @@
 /// (no cyclic pitch, every blade the same), so the flow is steady there and one steady
 /// rotating-frame solve per coupling iteration replaces the "one revolution, then half
 /// revolutions" of time-accurate loose coupling in forward flight. The solve restarts from
-/// the previous iteration's state.
+/// the previous iteration's state, and converges to `residual_drop_orders` below the first
+/// solve's first residual (the free-stream start), so every exchange ends at the same level.
 ///
 /// Per iteration: each grid blade b (at ψ_b = 2πb/N_b) takes the CA state of blade b (Eq.
 /// C.14), its surface follows the beam (C.8), the volume grid follows by linear elasticity
@@ -43,6 +44,14 @@ struct HoverCfdParams {
   flow::RotorReference rotor;                ///< radius, tip Mach, blades, chord (grid units)
   int first_iterations = 400;                ///< flow iterations of the first solve (from the free stream)
   int later_iterations = 200;                ///< ... of each later solve (from the previous state)
+  /// Limiter held across solves (0: off, each solve limits as `solver` says). Solves 1 ... n
+  /// evaluate the limiter anew and freeze it when Newton–Krylov starts; every later solve
+  /// keeps the values the n-th froze and runs Newton–Krylov from its first iteration. With a
+  /// live limiter the steady flow stalls (van Albada on the tiny grid: log10 R_ρ ≈ −3.8, C_T
+  /// moving ~0.2 %) and where it freezes moves the frozen operator's C_T by ~0.1 %, so only a
+  /// limiter that stays fixed gives the loop one operator to converge on to 0.001° / 0.01 %
+  /// (coupling/README.md). Needs `solver.newton.enabled` and `freeze_limiter`.
+  int limiter_solves = 0;
   double density = 1.2255;                   ///< ρ∞ [kg/m³]
   double speed_of_sound = 340.46;            ///< a∞ [m/s]
   double grid_unit_m = 0.3048;               ///< metres per grid unit
@@ -72,6 +81,8 @@ class HoverCfd final : public CfdAirloads {
   const grids::Mesh& mesh() const { return mesh_; }
   const std::vector<double>& state() const { return state_; }
   const BladeAirloads& blade_airloads() const { return last_; }
+  /// The limiter values held by the later solves (empty until a solve froze them).
+  const std::vector<double>& held_limiter() const { return held_limiter_; }
   /// Elasticity iterations and whether it converged, of the last grid deformation.
   const grids::deformation::SolveReport& deformation_report() const { return deformation_; }
 
@@ -89,6 +100,9 @@ class HoverCfd final : public CfdAirloads {
   std::vector<std::vector<SliceStation<double>>> strips_;      ///< undeformed, per blade
   std::vector<std::vector<std::array<Index, 3>>> blade_tris_;  ///< mesh node ids, outward normals
   std::vector<double> state_;
+  std::vector<double> held_limiter_;
+  double r0_ = 0.0;  ///< ‖R‖₂ of the first solve's first iteration: every solve's convergence reference
+  int solves_ = 0;
   BladeAirloads last_;
   grids::deformation::SolveReport deformation_;
 };

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "core/dual.hpp"
+#include "core/errors.hpp"
 #include "core/mpi_comm.hpp"
 #include "flow/block_ilu.hpp"
 #include "flow/block_lu.hpp"
@@ -150,6 +151,19 @@ class SteadySolver {
   /// a steady adjoint then linearises (adjoint::LinearSolverParams::frozen_limiter).
   const std::vector<double>& limiter_values() const { return ws_.limiter; }
   bool limiter_frozen() const { return rp_.freeze_limiter; }
+  /// Holds the limiter at `values` (10 per edge, as limiter_values() gave them, e.g. of an
+  /// earlier solve on a grid of the same edges) from the next residual on: the loose
+  /// coupling's later hover solves keep the operator of the first ones
+  /// (coupling/hover_cfd.hpp). InputError when the size is not 10 per edge.
+  void freeze_limiter(std::vector<double> values) {
+    RMDO_CHECK(values.size() == static_cast<std::size_t>(10 * g_.edges.n_edges()), InputError,
+               "flow: " << values.size() << " limiter values to freeze, the grid has " << g_.edges.n_edges()
+                        << " edges (10 each)");
+    ws_.limiter = std::move(values);
+    ws_dual_.limiter = ws_.limiter;
+    ws_complex_.limiter = ws_.limiter;
+    rp_.freeze_limiter = true;
+  }
 
   /// One implicit iteration (iteration numbers start at 1). Collective. Throws AnalysisError
   /// on every rank when some owned node's state is non-physical (NaN, ρ ≤ 0 or p ≤ 0), naming

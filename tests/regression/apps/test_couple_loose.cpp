@@ -71,16 +71,15 @@ std::string loose_args(const fs::path& out, const std::string& extra = "") {
 }
 
 // The test: the loop converges with C_T/sigma within 1 % of 0.07 and the hub moments
-// trimmed. Tolerances: the case's own (controls < 0.001 deg, CFD thrust < 0.01 % between
-// exchanges) are below what the tiny grid's flow gives: its residual stalls near 10^-3.8 (CFL
-// 10 and 50 alike) and its C_T then moves by ~0.2 % from exchange to exchange, the controls by
-// ~0.007 deg (measured, docs/verification.md). The test asks for 0.02 deg and 0.5 %, which
-// the run reaches after 5 exchanges, and checks that the changes contract below that.
+// trimmed, to the stop rule (the case's own: controls < 0.001 deg, CFD thrust < 0.01 %
+// between exchanges). Before session 6 the tiny grid's flow stalled near 10^-3.8 (van Albada,
+// point-implicit) and its C_T moved ~0.2 % between exchanges, so the test asked for 0.02 deg and
+// 0.5 %; the case now runs Newton-Krylov on a frozen limiter held from the third solve on
+// ([coupling] cfd_limiter_solves = 3), each solve 8 orders below the free-stream residual, and
+// the run converged after 8 exchanges (coupling/README.md). ~5 min of CPU.
 TEST(CoupleLoose, SlowTinyHoverTrimConvergesToTheTargetThrust) {
   const auto out = fresh_dir("couple_loose");
-  const auto r = run_rotormdo(
-      loose_args(out, "--set coupling.control_tolerance_deg=0.02 --set coupling.thrust_tolerance=5e-3 "
-                      "--set coupling.max_iterations=8"));
+  const auto r = run_rotormdo(loose_args(out));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("loose coupling converged"), std::string::npos) << r.output;
   const auto s = rmdo::read_summary(out / "summary.json");
@@ -88,12 +87,14 @@ TEST(CoupleLoose, SlowTinyHoverTrimConvergesToTheTargetThrust) {
   const History h = read_history(out / "history.csv");
   ASSERT_GE(h.rows.size(), 3u);  // k = 0 and at least two exchanges (the thrust test needs two)
   const std::size_t last = h.rows.size() - 1;
-  EXPECT_LT(h.at(last, "dtheta_deg"), 0.02);
-  EXPECT_LT(h.at(last, "dCT_rel"), 5e-3);
+  EXPECT_LT(h.at(last, "dtheta_deg"), 0.001);
+  EXPECT_LT(h.at(last, "dCT_rel"), 1e-4);
   // The loop contracts: the first exchange moves the controls by degrees (the CFD's airloads
-  // replace the lifting line's), the last by < 1 % of that.
+  // replace the lifting line's), the last by < 0.1 % of that.
   EXPECT_GT(h.at(1, "dtheta_deg"), 1.0);
-  EXPECT_LT(h.at(last, "dtheta_deg"), 0.01 * h.at(1, "dtheta_deg"));
+  EXPECT_LT(h.at(last, "dtheta_deg"), 1e-3 * h.at(1, "dtheta_deg"));
+  // Every solve after the held limiter's reached the case's 8 orders (the stall is gone).
+  EXPECT_GT(h.at(last, "CFD_drop"), 8.0);
   EXPECT_NEAR(s.forces.at("CT_over_sigma"), target, 0.01 * target);
   EXPECT_NEAR(s.forces.at("CT") / sigma, target, 0.01 * target);
   // The CA trims its hub moments to the trim tolerance (1e-6 of the case); the CFD's are those
