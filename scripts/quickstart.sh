@@ -3,8 +3,8 @@
 # installs the Debian packages, builds, generates the built-in NACA 0012 O-grid,
 # inspects it (sizes, volumes, dual-closure check), partitions it, writes VTK for ParaView, and
 # runs a first Euler solution on a coarse NACA 0012 grid, then the tiny loose-coupling hover trim of
-# the UH-60A-like rotor (CFD/CA delta airloads, C_T/sigma = 0.07; grid + 5 exchanges took 2 min
-# 16 s wall on the shared 2-core machine at load ~15, < 40 s of CPU, docs/performance.md "Coupling").
+# the UH-60A-like rotor (CFD/CA delta airloads, C_T/sigma = 0.07; 8 exchanges to the issue's stop
+# rule, ~5 min of CPU on one core, docs/performance.md "Coupling").
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/install-deps.sh"
@@ -24,14 +24,12 @@ exe="$root/build/apps/rotormdo"
 "$exe" flow "$root/cases/naca0012-euler/m0.50-a1.25.toml" --set grid.file="$out/naca0012-euler.ugrid" \
   --set solver.residual_drop_orders=4 --output "$out/flow"
 # Loose CFD/CA coupling, UH-60A-like rotor in hover (C9605, cases/uh60a/README.md): the tiny grid,
-# then delta-airloads iterations with the CA trim until controls and thrust settle. The tiny
-# grid's flow stalls near 10^-3.8 and its C_T moves ~0.2 % between exchanges, below which the
-# case's own stop rule (0.001 deg, 0.01 %) cannot go: the quickstart stops at 0.02 deg and
-# 0.5 % (5 exchanges; coupling/README.md, docs/verification.md).
+# then delta-airloads iterations with the CA trim until the controls change by < 0.001 deg and
+# the thrust by < 0.01 % (the case's stop rule; Newton-Krylov on a held frozen limiter takes each
+# steady flow 8 orders down: coupling/README.md, docs/verification.md).
 "$exe" grid rotor "$root/cases/uh60a/rotor.toml" --preset tiny --output "$out/uh60a-tiny"
 "$exe" couple "$root/cases/uh60a/hover-c9605-tiny.toml" --mode loose \
-  --set grid.file="$out/uh60a-tiny/uh60a.lb8.ugrid" --set coupling.control_tolerance_deg=0.02 \
-  --set coupling.thrust_tolerance=5e-3 --output "$out/hover" ||
+  --set grid.file="$out/uh60a-tiny/uh60a.lb8.ugrid" --output "$out/hover" ||
   echo "quickstart: the hover trim stopped before converging (exit $?): see $out/hover/history.csv"
 echo
 echo "quickstart: results are in $out"
