@@ -7,7 +7,8 @@
 // "adjoint" object) and prints progress. Under mpirun the grid is partitioned as `rotormdo
 // flow` partitions it and the Euler primal, the Newton polish, the adjoint and the shape
 // gradients (grid sensitivities, the elasticity transpose) run distributed
-// (flow/adjoint/README.md); viscous runs need one rank.
+// (flow/adjoint/README.md); laminar runs too (alpha and mach); RANS-SA runs and viscous shape
+// gradients need one rank.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -122,10 +123,16 @@ std::vector<adj::OutputFunction> read_functions(const Config& cfg) {
 
 /// InputError, naming the case file and key, for what the adjoint does not linearise.
 void check_case_supported(const Config& cfg, const flow::FlowCase& c, const Communicator& comm) {
-  RMDO_CHECK(!c.residual.viscous.enabled || comm.size() == 1, InputError,
+  RMDO_CHECK(!c.turbulence.has_value() || comm.size() == 1, InputError,
              cfg.source_name() << " (" << cfg.where("equations.type") << "): [equations] type = '"
                                << cfg.get<std::string>("equations.type") << "' with " << comm.size()
-                               << " ranks: the viscous and SA adjoint runs on one rank; run without mpirun");
+                               << " ranks: the RANS-SA adjoint runs on one rank (Euler and laminar run under "
+                                  "mpirun); run without mpirun");
+  RMDO_CHECK(!c.residual.viscous.enabled || comm.size() == 1 || cfg.get<std::string>("shape.type") == "none", InputError,
+             cfg.source_name() << " (" << cfg.where("shape.type") << "): [shape] on a viscous case with "
+                               << comm.size()
+                               << " ranks: the viscous shape gradients run on one rank (the Euler ones and the "
+                                  "laminar alpha/mach gradients run under mpirun); run without mpirun");
   RMDO_CHECK(!c.two_dimensional, InputError,
              cfg.where("grid.two_dimensional") << ": rotormdo adjoint runs on the extruded grid only (the 2-D mode "
                                                   "has the same solution): set [grid] two_dimensional = false");
@@ -160,7 +167,7 @@ void run_adjoint(const AdjointArgs& args, ExitStatus& status) {
     return;
   }
   const auto functions = read_functions(cfg);
-  const bool viscous = c.residual.viscous.enabled;  // laminar and RANS-SA: one rank
+  const bool viscous = c.residual.viscous.enabled;  // laminar: partitioned too; RANS-SA: one rank
   const bool rans = c.turbulence.has_value();
   const auto shape_spec = grids::shape::read_shape_spec(cfg);
 
@@ -267,7 +274,7 @@ void run_adjoint(const AdjointArgs& args, ExitStatus& status) {
     adj::NewtonPolishParams np;
     np.max_steps = 15;
     np.stagnation_factor = 2.0;
-    polish = adj::newton_polish_viscous(geometry, c.residual, q, turb.get(), np);
+    polish = adj::newton_polish_viscous(geometry, c.residual, q, turb.get(), np, parallel);
   } else {
     polish = adj::newton_polish(geometry, c.residual, q, {}, parallel);
   }
@@ -286,7 +293,7 @@ void run_adjoint(const AdjointArgs& args, ExitStatus& status) {
                                   : "")
               << "\n";
   // Adjoint: one right-hand side per function, solved together.
-  const adj::OutputContext ctx{&geometry, c.residual, c.forces, &comm};
+  const adj::OutputContext ctx{&geometry, c.residual, c.forces, &comm, &grid.dm};
   const std::vector<adj::FreestreamVariable> vars = {adj::FreestreamVariable::alpha_deg,
                                                      adj::FreestreamVariable::mach};
   // GMRES: robust where defect correction with the primal's sweeps does not contract (coarse
@@ -308,7 +315,7 @@ void run_adjoint(const AdjointArgs& args, ExitStatus& status) {
   std::optional<adj::ViscousLinearSolver> viscous_linear;
   adj::AdjointResult res;
   if (viscous) {
-    viscous_linear.emplace(geometry, c.residual, q, turb.get(), lp);
+    viscous_linear.emplace(geometry, c.residual, q, turb.get(), lp, parallel);
     res = adj::viscous_adjoint_gradients(*viscous_linear, ctx, q, turb.get(), functions, vars, progress);
   } else {
     euler_linear.emplace(geometry, c.residual, q, lp, parallel);

@@ -157,6 +157,9 @@ struct OutputContext {
   /// Partitioned grid: the communicator it was distributed on (the loads are summed over all
   /// ranks, so values and ∂f/∂v are global and ∂f/∂Q is the owned rows' part); nullptr: one rank.
   const Communicator* comm = nullptr;
+  /// Partitioned grid: its DistributedMesh, for the functions whose ∂f/∂Q reaches ghost rows
+  /// (the skin friction through the node gradients: added onto the owners); nullptr: one rank.
+  const grids::DistributedMesh* mesh = nullptr;
 };
 
 /// The primitive state of every node of q (5 per node).

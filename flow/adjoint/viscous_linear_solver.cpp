@@ -5,6 +5,7 @@
 
 #include "core/errors.hpp"
 #include "flow/adjoint/multiple_rhs_solve.hpp"
+#include "grids/halo.hpp"
 
 namespace rmdo::flow::adjoint {
 
@@ -104,15 +105,18 @@ void SaPointImplicit::apply_inverse_transpose(std::span<const double> b, std::sp
 
 ViscousLinearSolver::ViscousLinearSolver(const FlowGeometry& geometry, const ResidualParams& params,
                                          std::span<const double> q, const TurbulenceState* turbulence,
-                                         LinearSolverParams solver)
-    : g_(geometry), sp_(solver) {
+                                         LinearSolverParams solver, ParallelContext parallel)
+    : g_(geometry), sp_(solver), par_(parallel) {
+  if (par_.comm != nullptr && par_.comm->size() == 1) par_ = {};
+  RMDO_CHECK(turbulence == nullptr || par_.comm == nullptr, InputError,
+             "the RANS-SA adjoint solver runs on one rank (the laminar one runs partitioned)");
   RMDO_CHECK(sp_.max_iterations >= 1 && sp_.residual_drop_orders > 0.0 && sp_.gmres_restart >= 1, InputError,
              "adjoint linear solver: max_iterations " << sp_.max_iterations << ", residual_drop_orders "
                                                       << sp_.residual_drop_orders << ", gmres_restart "
                                                       << sp_.gmres_restart << " (all expected positive)");
   RMDO_CHECK(params.viscous.enabled, InputError, "viscous adjoint solver: the residual parameters are not viscous");
   const auto nn = static_cast<std::size_t>(g_.n_nodes);
-  pre_ = std::make_unique<PointImplicitOperator>(geometry, params, q, solver.preconditioner);
+  pre_ = std::make_unique<PointImplicitOperator>(geometry, params, q, solver.preconditioner, par_);
   if (turbulence) {
     rans_ = std::make_unique<RansLinearisation>(geometry, params, q, *turbulence, solver.store_edge_jacobians);
     PointImplicitParams sp = solver.preconditioner;
@@ -120,7 +124,7 @@ ViscousLinearSolver::ViscousLinearSolver(const FlowGeometry& geometry, const Res
                                                 turbulence->wall_distance, sp);
     n_ = 6 * nn;
   } else {
-    laminar_ = std::make_unique<LinearisedResidual>(geometry, params, q, ws_, solver.store_edge_jacobians);
+    laminar_ = std::make_unique<LinearisedResidual>(geometry, params, q, ws_, solver.store_edge_jacobians, par_);
     ws_ = ResidualWorkspace<double>{};
     n_ = 5 * nn;
   }
@@ -178,23 +182,33 @@ LinearSolveResult ViscousLinearSolver::solve(bool transpose, const std::vector<s
   const auto apply_p = [&](std::span<const double> in, std::span<double> out) {
     apply_preconditioner(in, out, transpose);
   };
-  const auto dot = [](std::span<const double> a, std::span<const double> c) {
-    double s = 0.0;
-    for (std::size_t i = 0; i < a.size(); ++i) s += a[i] * c[i];
-    return s;
-  };
+  const auto dot = [this](std::span<const double> a, std::span<const double> c) { return dot_owned(a, c); };
   return solve_right_hand_sides({apply_a, apply_p, dot}, b, x, sp_, t0, on_iteration);
 }
 
+double ViscousLinearSolver::dot_owned(std::span<const double> a, std::span<const double> b) const {
+  if (par_.comm == nullptr) {
+    double s = 0.0;
+    for (std::size_t i = 0; i < n_; ++i) s += a[i] * b[i];
+    return s;
+  }
+  double s = 0.0;  // laminar (5 per node): the owned rows
+  const auto n = static_cast<std::size_t>(n_eq * g_.n_owned);
+  for (std::size_t i = 0; i < n; ++i) s += a[i] * b[i];
+  return par_.comm->all_reduce_sum(s);
+}
+
 NewtonPolishResult newton_polish_viscous(const FlowGeometry& g, const ResidualParams& params, std::vector<double>& q,
-                                         TurbulenceState* turbulence, const NewtonPolishParams& newton) {
+                                         TurbulenceState* turbulence, const NewtonPolishParams& newton,
+                                         ParallelContext parallel) {
+  const bool partitioned = parallel.comm != nullptr && parallel.comm->size() > 1;
   NewtonPolishResult out;
   const auto n5 = static_cast<std::size_t>(5 * g.n_nodes);
   std::vector<double> dx;
   for (int step = 0;; ++step) {
-    ViscousLinearSolver solver(g, params, q, turbulence, newton.linear);  // evaluates R
+    ViscousLinearSolver solver(g, params, q, turbulence, newton.linear, parallel);  // evaluates R
     const auto& r = solver.residual();
-    const double norm = norm2(r);
+    const double norm = partitioned ? std::sqrt(solver.dot_owned(r, r)) : norm2(r);
     out.residual_l2.push_back(norm);
     if (step > 0 && norm * newton.stagnation_factor > out.residual_l2[out.residual_l2.size() - 2]) break;
     if (step == newton.max_steps || norm == 0.0) break;
@@ -202,6 +216,7 @@ NewtonPolishResult newton_polish_viscous(const FlowGeometry& g, const ResidualPa
     const auto res = solver.solve_tangent(r, dx);  // J δx = −R
     out.linear_iterations += res.iterations;
     for (std::size_t i = 0; i < n5; ++i) q[i] += dx[i];
+    if (partitioned) grids::halo_exchange(*parallel.comm, *parallel.mesh, q, n_eq);  // the owners' update
     if (turbulence)
       for (std::size_t i = 0; i < turbulence->nu_tilde.size(); ++i) turbulence->nu_tilde[i] += dx[n5 + i];
     out.steps = step + 1;

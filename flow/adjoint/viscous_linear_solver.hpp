@@ -10,7 +10,10 @@
 /// pseudo-time term, relaxed by multicolour Gauss–Seidel: P = diag(P_Q, P_ν̃), the loose
 /// coupling of the primal (mean flow and SA each relaxed with the other frozen). The transposed
 /// sweeps of both blocks are exact transposes of the forward ones, so the adjoint defect
-/// correction is the transpose of the tangent one. Defect correction or GMRES(m). One rank.
+/// correction is the transpose of the tangent one. Defect correction or GMRES(m). Laminar:
+/// also on a partitioned grid (a ParallelContext, as FlowLinearSolver: the linearised residual
+/// and the point-implicit sweeps exchange, inner products run over the owned rows); RANS–SA:
+/// one rank.
 #include <memory>
 #include <span>
 #include <vector>
@@ -49,7 +52,7 @@ class ViscousLinearSolver {
   /// and builds the preconditioner. params.viscous.enabled must be set. `geometry` and
   /// `turbulence` must outlive the solver. One rank.
   ViscousLinearSolver(const FlowGeometry& geometry, const ResidualParams& params, std::span<const double> q,
-                      const TurbulenceState* turbulence, LinearSolverParams solver);
+                      const TurbulenceState* turbulence, LinearSolverParams solver, ParallelContext parallel = {});
 
   /// 5 (laminar) or 6 (RANS) per node.
   std::size_t n_unknowns() const { return n_; }
@@ -68,12 +71,16 @@ class ViscousLinearSolver {
   LinearSolveResult solve_tangent(std::span<const double> drdv, std::vector<double>& dx,
                                   const LinearCallback& on_iteration = {});
   std::size_t bytes() const;
+  /// Σ a_i b_i over the owned rows, summed over the ranks when partitioned.
+  double dot_owned(std::span<const double> a, std::span<const double> b) const;
+  ParallelContext parallel() const { return par_; }
 
  private:
   LinearSolveResult solve(bool transpose, const std::vector<std::vector<double>>& rhs,
                           std::vector<std::vector<double>>& x, const LinearCallback& on_iteration);
   const FlowGeometry& g_;
   LinearSolverParams sp_;
+  ParallelContext par_;
   std::size_t n_ = 0;
   ResidualWorkspace<double> ws_;
   std::unique_ptr<LinearisedResidual> laminar_;
@@ -84,9 +91,10 @@ class ViscousLinearSolver {
 
 /// Newton steps with the exact Jacobian (GMRES, the preconditioner above) on the laminar or
 /// RANS residual: (Q, ν̃) ← (Q, ν̃) − J⁻¹ R, to machine level (newton_polish.hpp, viscous).
-/// `turbulence` (null: laminar) has its ν̃ updated in place. One rank.
+/// `turbulence` (null: laminar) has its ν̃ updated in place. Laminar also partitioned (`parallel`;
+/// q's ghosts exchanged after every step); RANS–SA one rank.
 NewtonPolishResult newton_polish_viscous(const FlowGeometry& geometry, const ResidualParams& params,
                                          std::vector<double>& q, TurbulenceState* turbulence,
-                                         const NewtonPolishParams& newton = {});
+                                         const NewtonPolishParams& newton = {}, ParallelContext parallel = {});
 
 }  // namespace rmdo::flow::adjoint

@@ -13,6 +13,7 @@
 #include "flow/flow_geometry_active.hpp"
 #include "flow/residual_impl.hpp"
 #include "flow/turbulence/sa_residual_impl.hpp"
+#include "grids/halo.hpp"
 #include "grids/wall_distance_active.hpp"
 
 namespace rmdo::flow::adjoint {
@@ -112,13 +113,32 @@ double dot(std::span<const double> a, std::span<const double> b) {
   return s;
 }
 
+bool partitioned(const Communicator* comm) { return comm != nullptr && comm->size() > 1; }
+
+/// The wall loads summed over the ranks (each rank's boundary entries are its owned nodes'):
+/// values, and for Dual<1> the derivative with them. Other scalars: one rank only.
+template <class Scalar>
+void sum_loads_over_ranks(std::array<Scalar, 6>& loads, const Communicator* comm) {
+  if (!partitioned(comm)) return;
+  if constexpr (std::is_same_v<Scalar, double>) {
+    comm->all_reduce_sum(std::span<double>(loads));
+  } else if constexpr (std::is_same_v<Scalar, Dual<1>>) {
+    std::array<double, 12> v{};
+    for (int k = 0; k < 6; ++k) v[k] = loads[k].value(), v[6 + k] = loads[k].deriv(0);
+    comm->all_reduce_sum(std::span<double>(v));
+    for (int k = 0; k < 6; ++k) loads[k] = Dual<1>(v[k], {v[6 + k]});
+  } else {
+    RMDO_THROW(InputError, "viscous force coefficients in this scalar type run on one rank");
+  }
+}
+
 /// viscous_force_coefficients on the passive or an active geometry (Geo = FlowGeometry or
 /// ActiveFlowGeometry<Scalar>: the friction's areas, moment arms and node gradients move with X).
 template <class Scalar, class Geo>
 std::array<Scalar, 6> friction_force_coefficients(const Geo& g, const ResidualParams& rp,
                                                   std::span<const Prim<Scalar>> prim, std::span<const Scalar> mu_t,
                                                   const ActiveFreestream<Scalar>& fs, const ForceParams& fp,
-                                                  const Scalar& factor) {
+                                                  const Scalar& factor, const Communicator* comm = nullptr) {
   const double pinf = 1.0 / rp.gas.gamma;
   const auto n = static_cast<std::size_t>(g.n_nodes);
   std::vector<Scalar> grad;
@@ -142,6 +162,7 @@ std::array<Scalar, 6> friction_force_coefficients(const Geo& g, const ResidualPa
       for (int k = 0; k < 6; ++k) loads[k] += lf[k];
     }
   }
+  sum_loads_over_ranks(loads, comm);
   return detail::loads_to_coefficients(loads, fs, fp);
 }
 
@@ -197,9 +218,8 @@ double viscous_output_value(const OutputFunction& f, const OutputContext& ctx, s
   const FlowGeometry& g = *ctx.geometry;
   const auto w = primitives_of(q, static_cast<std::size_t>(g.n_nodes), ctx.residual.gas);
   const auto mu_t = eddy_viscosity(ctx.residual, q, t);
-  const auto c = viscous_force_coefficients<double>(g, ctx.residual, w, mu_t,
-                                                    ActiveFreestream<double>::from(ctx.residual.freestream),
-                                                    ctx.forces, 1.0);
+  const auto c = friction_force_coefficients<double, FlowGeometry>(
+      g, ctx.residual, w, mu_t, ActiveFreestream<double>::from(ctx.residual.freestream), ctx.forces, 1.0, ctx.comm);
   return evaluate_output(f, c);
 }
 
@@ -214,7 +234,7 @@ void viscous_output_state_gradient(const OutputFunction& f, const OutputContext&
   const auto w = primitives_of(q, n, rp.gas);
   const auto mu_t = eddy_viscosity(rp, q, t);
   // ∂f/∂C at the coefficients with friction, and ∂C/∂loads (linear), as output_state_gradient.
-  const auto c = viscous_force_coefficients<double>(g, rp, w, mu_t, fs, ctx.forces, 1.0);
+  const auto c = friction_force_coefficients<double, FlowGeometry>(g, rp, w, mu_t, fs, ctx.forces, 1.0, ctx.comm);
   std::array<D6, 6> cd;
   for (int k = 0; k < 6; ++k) cd[k] = D6::variable(c[k], k);
   const D6 fd = evaluate_output(f, cd);
@@ -252,6 +272,12 @@ void viscous_output_state_gradient(const OutputFunction& f, const OutputContext&
     }
   }
   if (rp.viscous.enabled) gradient_transpose(g, method, gbar, wbar);
+  if (partitioned(ctx.comm)) {  // the friction's node gradients reach ghost rows: their owners'
+    RMDO_CHECK(ctx.mesh != nullptr && t == nullptr, InputError,
+               "viscous output gradient on a partitioned grid: needs OutputContext::mesh, and laminar flow");
+    grids::halo_accumulate(*ctx.comm, *ctx.mesh, wbar, 5);
+    std::fill(wbar.begin() + 5 * static_cast<std::ptrdiff_t>(g.n_owned), wbar.end(), 0.0);
+  }
   const std::size_t total = t ? 6 * n : 5 * n;
   std::fill(dfdx.begin(), dfdx.begin() + static_cast<std::ptrdiff_t>(total), 0.0);
   for (std::size_t i = 0; i < n; ++i) {
@@ -292,15 +318,18 @@ double viscous_output_freestream_partial(const OutputFunction& f, const OutputCo
     fs.mach = D1::variable(rp.freestream.mach, 0);
     if (viscous_factor_follows_mach(rp)) factor = fs.mach / rp.freestream.mach;
   }
-  const auto c = viscous_force_coefficients<D1>(g, rp, wd, mtd, fs, ctx.forces, factor);
+  const auto c = friction_force_coefficients<D1, FlowGeometry>(g, rp, wd, mtd, fs, ctx.forces, factor, ctx.comm);
   return evaluate_output(f, c).deriv(0);
 }
 
 void viscous_residual_freestream_derivative(const FlowGeometry& g, const ResidualParams& params,
                                             std::span<const double> q, const TurbulenceState* t,
-                                            FreestreamVariable v, std::span<double> drdv) {
+                                            FreestreamVariable v, std::span<double> drdv, ParallelContext parallel) {
   using D1 = Dual<1>;
   check_viscous_adjoint_supported(g, params, "free-stream sensitivity");
+  if (parallel.comm != nullptr && parallel.comm->size() == 1) parallel = {};
+  RMDO_CHECK(g.n_owned == g.n_nodes || (parallel.comm != nullptr && t == nullptr), InputError,
+             "viscous free-stream sensitivity on a partitioned grid: needs its ParallelContext, and laminar flow");
   const auto n = static_cast<std::size_t>(g.n_nodes);
   std::fill(drdv.begin(), drdv.begin() + static_cast<std::ptrdiff_t>(t ? 6 * n : 5 * n), 0.0);
   // The farfield kernel with the free stream active (Eq. A.15).
@@ -324,9 +353,10 @@ void viscous_residual_freestream_derivative(const FlowGeometry& g, const Residua
     ResidualWorkspace<double> ws;
     ws.eddy_viscosity = eddy_viscosity(params, q, t);
     std::vector<double> r(5 * n);
-    compute_residual<double>(g, params, q.first(5 * n), r, ws);
+    compute_residual<double>(g, params, q.first(5 * n), r, ws, parallel);  // the ghosts' gradients exchanged
     const auto part = viscous_residual_part<double>(g, params, ws);
-    for (std::size_t k = 0; k < 5 * n; ++k) drdv[k] += part[k] / params.freestream.mach;
+    // Owned rows only (a ghost's row is its owner's).
+    for (std::size_t k = 0; k < 5 * static_cast<std::size_t>(g.n_owned); ++k) drdv[k] += part[k] / params.freestream.mach;
     if (t) {  // the SA factor s = M/Re too: ∂R_ν̃/∂M∞ = ∂R_ν̃/∂ratio / M∞, ratio = s'/s (Dual<1>)
       using D1b = Dual<1>;
       std::vector<D1b> qd(q.begin(), q.begin() + static_cast<std::ptrdiff_t>(5 * n));
@@ -357,14 +387,14 @@ AdjointResult viscous_adjoint_gradients(ViscousLinearSolver& solver, const Outpu
   out.solve = solver.solve_adjoint(dfdx, out.adjoints, on_iteration);
   std::vector<std::vector<double>> drdv(variables.size(), std::vector<double>(n));
   for (std::size_t v = 0; v < variables.size(); ++v)
-    viscous_residual_freestream_derivative(g, ctx.residual, q, t, variables[v], drdv[v]);
+    viscous_residual_freestream_derivative(g, ctx.residual, q, t, variables[v], drdv[v], solver.parallel());
   for (std::size_t k = 0; k < functions.size(); ++k) {
     FunctionGradient fg;
     fg.name = functions[k].name;
     fg.value = viscous_output_value(functions[k], ctx, q, t);
     for (std::size_t v = 0; v < variables.size(); ++v)
       fg.gradient.push_back(viscous_output_freestream_partial(functions[k], ctx, q, t, variables[v]) +
-                            dot(out.adjoints[k], drdv[v]));
+                            solver.dot_owned(out.adjoints[k], drdv[v]));
     out.functions.push_back(std::move(fg));
   }
   return out;

@@ -82,7 +82,8 @@ double viscous_output_freestream_partial(const OutputFunction& f, const OutputCo
 /// ∂R/∂v at fixed (Q, ν̃) (5 or 6 per node, overwritten; strongly imposed rows zero).
 void viscous_residual_freestream_derivative(const FlowGeometry& geometry, const ResidualParams& params,
                                             std::span<const double> q, const TurbulenceState* turbulence,
-                                            FreestreamVariable v, std::span<double> drdv);
+                                            FreestreamVariable v, std::span<double> drdv,
+                                            ParallelContext parallel = {});
 
 /// The viscous counterparts of adjoint_gradients / tangent_derivatives (sensitivities.hpp);
 /// adjoints and dq have solver.n_unknowns() entries.

@@ -52,3 +52,40 @@ foreach(kind section ffd)
   set_tests_properties(mpi.adjoint_cli_shape_${kind}.compare PROPERTIES LABELS mpi
                        FIXTURES_REQUIRED adjoint_cli_shape_${kind}_runs)
 endforeach()
+
+# Laminar (adjoint_cli_laminar_case.toml: the tiny plate of unit.apps.CliAdjointViscous, M 0.3,
+# alpha 2 deg, Re 2000): the partitioned viscous linearisation, Newton polish and adjoint, the
+# skin friction's dCD/dQ through the node gradients and dR/dM (M/Re): gradients on 1 and 3
+# ranks to 1e-10 relative (issue 4).
+set(adjoint_cli_laminar_dir ${CMAKE_CURRENT_BINARY_DIR}/adjoint_cli_laminar)
+add_test(NAME mpi.adjoint_cli_laminar.grid
+         COMMAND $<TARGET_FILE:rotormdo> grid flat-plate --upstream 3 --plate 8 --normal 10 --wall-spacing 2e-3
+                 --le-spacing 0.04 --name plate --output ${adjoint_cli_laminar_dir})
+set_tests_properties(mpi.adjoint_cli_laminar.grid PROPERTIES LABELS mpi FIXTURES_SETUP adjoint_cli_laminar_grid)
+foreach(np 1 3)
+  add_test(NAME mpi.adjoint_cli_laminar.np${np}
+           COMMAND ${RMDO_MPIEXEC} --allow-run-as-root --oversubscribe -np ${np} $<TARGET_FILE:rotormdo> adjoint
+                   ${CMAKE_CURRENT_SOURCE_DIR}/adjoint_cli_laminar_case.toml
+                   --set grid.file=${adjoint_cli_laminar_dir}/plate.ugrid --output ${adjoint_cli_laminar_dir}/np${np})
+  set_tests_properties(mpi.adjoint_cli_laminar.np${np} PROPERTIES LABELS mpi PROCESSORS ${np} TIMEOUT 300
+                       FIXTURES_REQUIRED adjoint_cli_laminar_grid FIXTURES_SETUP adjoint_cli_laminar_runs)
+endforeach()
+add_executable(mpi_adjoint_cli_laminar_compare ${CMAKE_CURRENT_LIST_DIR}/test_adjoint_cli_compare.cpp)
+target_link_libraries(mpi_adjoint_cli_laminar_compare PRIVATE rotormdo::core GTest::gtest_main)
+target_compile_definitions(mpi_adjoint_cli_laminar_compare PRIVATE RMDO_ADJOINT_CLI_DIR="${adjoint_cli_laminar_dir}")
+add_test(NAME mpi.adjoint_cli_laminar.compare COMMAND mpi_adjoint_cli_laminar_compare)
+set_tests_properties(mpi.adjoint_cli_laminar.compare PROPERTIES LABELS mpi FIXTURES_REQUIRED adjoint_cli_laminar_runs)
+# What still needs one rank is refused before the grid is read, naming the key: RANS-SA, and
+# [shape] on a viscous case.
+add_test(NAME mpi.adjoint_cli_laminar.refuses_rans
+         COMMAND ${RMDO_MPIEXEC} --allow-run-as-root --oversubscribe -np 2 $<TARGET_FILE:rotormdo> adjoint
+                 ${CMAKE_CURRENT_SOURCE_DIR}/adjoint_cli_laminar_case.toml --set equations.type=rans-sa
+                 --set grid.file=${adjoint_cli_laminar_dir}/plate.ugrid --output ${adjoint_cli_laminar_dir}/rans)
+add_test(NAME mpi.adjoint_cli_laminar.refuses_viscous_shape
+         COMMAND ${RMDO_MPIEXEC} --allow-run-as-root --oversubscribe -np 2 $<TARGET_FILE:rotormdo> adjoint
+                 ${CMAKE_CURRENT_SOURCE_DIR}/adjoint_cli_laminar_case.toml --set shape.type=ffd --set shape.patch=plate
+                 --set grid.file=${adjoint_cli_laminar_dir}/plate.ugrid --output ${adjoint_cli_laminar_dir}/shape)
+set_tests_properties(mpi.adjoint_cli_laminar.refuses_rans PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 120
+                     PASS_REGULAR_EXPRESSION "equations.type.*RANS-SA adjoint runs on one rank")
+set_tests_properties(mpi.adjoint_cli_laminar.refuses_viscous_shape PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 120
+                     PASS_REGULAR_EXPRESSION "shape.type.*viscous shape gradients run on one rank")
