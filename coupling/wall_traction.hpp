@@ -1,7 +1,7 @@
 #pragma once
 /// Wall tractions for the boundary slicing: pressure plus, in viscous runs, the wall shear
 /// stress of the flow's own viscous wall discretisation (issue 8 item 2; docs/theory.md, Eqs.
-/// C.30–C.32).
+/// C.40–C.42).
 ///
 /// The flow integrates the blade loads as Σ_i (Δp_i I − τ_i) S_i over the wall nodes (Eq.
 /// V.12): τ_i the viscous stress of node i from its node gradient and μ + μ_t (flow/forces.cpp).
@@ -17,6 +17,7 @@
 /// pressure_section_loads bit for bit (the Euler path).
 #include <array>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "coupling/boundary_slicing.hpp"
@@ -90,6 +91,51 @@ std::vector<SectionLoads<Scalar>> wall_section_loads(const std::vector<Vec3<Scal
   }
   const SlicingOperator<Scalar> op(soup, soup_tris, stations);
   return op.apply(traction);
+}
+
+/// The transpose of wall_section_loads in (Δp, τ) for fixed coordinates (the load adjoint's
+/// input to the flow adjoint): with t̄ = Sᵀ f̄ per soup corner (SlicingOperator::apply_transpose),
+/// Δp̄_i = Σ_{corners v of node i} t̄_v · n_f and τ̄_i = −Σ t̄_v n_fᵀ (row-major), so that
+/// ⟨f̄, S(Δp, τ)⟩ = ⟨Δp̄, Δp⟩ + ⟨τ̄, τ⟩. One (Δp̄, τ̄) per node.
+template <class Scalar>
+std::pair<std::vector<Scalar>, std::vector<std::array<Scalar, 9>>> wall_section_loads_transpose(
+    const std::vector<Vec3<Scalar>>& coords, const std::vector<std::array<Index, 3>>& tris,
+    const std::vector<SectionLoads<Scalar>>& bar, const std::vector<SliceStation<Scalar>>& stations) {
+  using rmdo::sqrt;
+  std::vector<Vec3<Scalar>> soup, normals;
+  std::vector<std::array<Index, 3>> soup_tris;
+  std::vector<std::size_t> owner;
+  for (const auto& t : tris) {
+    for (const auto v : t)
+      RMDO_CHECK(v >= 0 && static_cast<std::size_t>(v) < coords.size(), InputError,
+                 "wall slicing: a triangle names node " << v << " of " << coords.size());
+    const auto& x0 = coords[static_cast<std::size_t>(t[0])];
+    auto n = detail::cross(detail::sub(coords[static_cast<std::size_t>(t[1])], x0),
+                           detail::sub(coords[static_cast<std::size_t>(t[2])], x0));
+    const Scalar len = sqrt(detail::dot(n, n));
+    RMDO_CHECK(rmdo::value(len) > 0.0, InputError, "wall slicing: a degenerate blade triangle (zero area)");
+    for (auto& c : n) c /= len;
+    const auto base = static_cast<Index>(soup.size());
+    for (int v = 0; v < 3; ++v) {
+      const auto node = static_cast<std::size_t>(t[static_cast<std::size_t>(v)]);
+      soup.push_back(coords[node]);
+      normals.push_back(n);
+      owner.push_back(node);
+    }
+    soup_tris.push_back({base, base + 1, base + 2});
+  }
+  const SlicingOperator<Scalar> op(soup, soup_tris, stations);
+  const auto tbar = op.apply_transpose(bar);
+  std::pair<std::vector<Scalar>, std::vector<std::array<Scalar, 9>>> out;
+  out.first.assign(coords.size(), Scalar(0.0));
+  out.second.assign(coords.size(), std::array<Scalar, 9>{});
+  for (std::size_t c = 0; c < soup.size(); ++c) {
+    const auto& n = normals[c];
+    out.first[owner[c]] += detail::dot(tbar[c], n);
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) out.second[owner[c]][3 * a + b] -= tbar[c][a] * n[b];
+  }
+  return out;
 }
 
 }  // namespace rmdo::coupling

@@ -1,5 +1,5 @@
 // Viscous tractions in the boundary slicing (coupling/wall_traction.hpp, docs/theory.md Eqs.
-// C.30–C.32): with strips tiling a no-slip wall, Σ sectional force × Δr equals the flow's own
+// C.40–C.42): with strips tiling a no-slip wall, Σ sectional force × Δr equals the flow's own
 // pressure + skin-friction force integral (flow::integrate_forces) — to round-off on a
 // triangulated wall, within the quad splitting's discretisation error on a quadrilateral one —
 // and the viscous part is a real share of it; without a stress the loads are those of
@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "coupling/tight_rotor.hpp"
 #include "coupling/wall_traction.hpp"
@@ -138,6 +139,38 @@ TEST(ViscousSlicing, WithoutStressIsThePressurePathBitForBit) {
   EXPECT_TRUE(rc::wall_viscous_stress(inviscid, c.ws, c.wall_nodes).empty());
   EXPECT_THROW(rc::wall_section_loads(c.mesh.coords, c.tris, c.dp, std::vector<std::array<double, 9>>(3), st),
                rmdo::InputError);
+}
+
+TEST(ViscousSlicing, TransposeDotProduct) {
+  // ⟨f̄, S(Δp, τ)⟩ = ⟨Δp̄, Δp⟩ + ⟨τ̄, τ⟩ for random Δp, τ, f̄ on the perturbed tetra wall.
+  const auto c = wall_case(rmdo::grids::BoxElements::tetra);
+  const auto st = strips();
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> dp(c.mesh.coords.size());
+  std::vector<std::array<double, 9>> tau(c.mesh.coords.size());
+  for (auto& v : dp) v = u(rng);
+  for (auto& t : tau)
+    for (auto& v : t) v = u(rng);
+  std::vector<rc::SectionLoads<double>> bar(st.size());
+  for (auto& b : bar)
+    for (int d = 0; d < 3; ++d) {
+      b.force[d] = u(rng);
+      b.moment[d] = u(rng);
+    }
+  const auto f = rc::wall_section_loads(c.mesh.coords, c.tris, dp, tau, st);
+  const auto [dp_bar, tau_bar] = rc::wall_section_loads_transpose(c.mesh.coords, c.tris, bar, st);
+  double lhs = 0.0, scale = 0.0, rhs = 0.0;
+  for (std::size_t k = 0; k < f.size(); ++k)
+    for (int d = 0; d < 3; ++d) {
+      lhs += bar[k].force[d] * f[k].force[d] + bar[k].moment[d] * f[k].moment[d];
+      scale += std::abs(bar[k].force[d] * f[k].force[d]) + std::abs(bar[k].moment[d] * f[k].moment[d]);
+    }
+  for (std::size_t i = 0; i < dp.size(); ++i) {
+    rhs += dp_bar[i] * dp[i];
+    for (int j = 0; j < 9; ++j) rhs += tau_bar[i][j] * tau[i][j];
+  }
+  EXPECT_NEAR(lhs, rhs, 1e-12 * scale);
 }
 
 }  // namespace
