@@ -191,7 +191,7 @@ DeformationBoundary RotorGridMotion::rigid_regions(const Mesh& local, RigidBlade
     RMDO_CHECK(std::isfinite(rigid_.inner), InputError,
                "rotor grid motion: a single blade and no other boundary: give the rigid blade region distance");
   }
-  // Ω_b (Eq. U.16): the nodes within `inner` of blade b, the nearest blade where two qualify;
+  // Ω_b (Eq. U.18): the nodes within `inner` of blade b, the nearest blade where two qualify;
   // boundary nodes of other patches stay fixed.
   std::vector<double> root(n_b, std::numeric_limits<double>::infinity());
   auto span_coordinate = [&](std::size_t b, const Point& x) {
@@ -219,7 +219,7 @@ DeformationBoundary RotorGridMotion::rigid_regions(const Mesh& local, RigidBlade
 }
 
 void RotorGridMotion::fit_rigid_parts(const std::vector<std::vector<Point>>& surfaces) const {
-  // Least-squares rigid motion of each blade surface (Kabsch; Eq. U.15): centroids, then the
+  // Least-squares rigid motion of each blade surface (Kabsch; Eq. U.17): centroids, then the
   // cross-covariance about them, both summed over the owned nodes of every rank.
   const std::size_t n_b = blade_nodes_.size();
   std::vector<double> c(7 * n_b, 0.0);
@@ -311,7 +311,7 @@ SolveReport RotorGridMotion::coordinates(double phi, const std::vector<std::vect
   report.converged = true;
   std::vector<double> u(3 * n, 0.0);
   if (rigid_.enabled && comm_.all_reduce_max(moved) > 0.0) {
-    // The rigid regions move with their blade's rigid part (Eq. U.17); the blade nodes keep
+    // The rigid regions move with their blade's rigid part (Eq. U.19); the blade nodes keep
     // their own positions (T_r X̂_s plus the remainder), so K carries both outwards.
     fit_rigid_parts(surfaces);
     std::vector<std::uint8_t> on_blade(n, 0);

@@ -19,7 +19,7 @@
 /// θ > 0 nose up, β > 0 tip up (along the shaft), ζ > 0 lag (tip against the rotation).
 /// Hinge sequence from the hub: flap, lag, pitch.
 ///
-/// Rigid blade regions (optional, RigidBladeRegion; docs/theory.md, Eqs. U.15–U.18; issue 8 item
+/// Rigid blade regions (optional, RigidBladeRegion; docs/theory.md, Eqs. U.17–U.19; issue 8 item
 /// 3): each blade's surface motion splits into its rigid part T_r,b (the least-squares rigid
 /// motion of the surface, Kabsch: the blade's average pitch, flap and lag, plus its mean
 /// displacement) and the remainder. The grid nodes within `inner` of blade b and outboard of

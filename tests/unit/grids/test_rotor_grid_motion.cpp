@@ -162,7 +162,7 @@ TEST(RotorGridMotion, ArticulatedBladesAndFixedFarfield) {
   EXPECT_EQ(x, y);
 }
 
-// Rigid blade regions (RigidBladeRegion, Eqs. U.15–U.18): a rigid articulation of every blade
+// Rigid blade regions (RigidBladeRegion, Eqs. U.17–U.19): a rigid articulation of every blade
 // is reproduced exactly — blades and the nodes of their rigid regions at T_r x̂, the volume
 // ratio 1 in every cell of a region — and large pitch and flap leave better cells than the
 // elasticity alone.
