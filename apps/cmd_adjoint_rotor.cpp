@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -17,10 +18,12 @@
 #include "core/run_summary.hpp"
 #include "flow/adjoint/newton_polish.hpp"
 #include "flow/adjoint/rotor_sensitivities.hpp"
+#include "flow/adjoint/rotor_shape_gradients.hpp"
 #include "flow/distributed_flow_grid.hpp"
 #include "flow/rotating_frame_solver.hpp"
 #include "flow/rotor_coefficients.hpp"
 #include "grids/shape/shape_case.hpp"
+#include "grids/shape/surface_to_volume.hpp"
 
 namespace rmdo::apps {
 
@@ -46,9 +49,7 @@ void run_rotor_adjoint(const Config& cfg, const flow::FlowCase& c, const std::st
   RMDO_CHECK(comm.size() == 1, InputError,
              cfg.where("motion.type") << ": the rotating-frame adjoint runs on one rank (" << comm.size()
                                       << " given); run without mpirun");
-  RMDO_CHECK(!grids::shape::read_shape_spec(cfg), InputError,
-             cfg.where("shape.type") << ": [shape] gradients of a rotating-frame case are not available (the face "
-                                        "speeds' grid dependence is not linearised); remove [shape]");
+  const auto shape_spec = grids::shape::read_shape_spec(cfg);
   RMDO_CHECK(c.rotor.has_value(), InputError,
              cfg.where("motion.type") << ": the rotating-frame adjoint needs [rotor] tip_mach and radius");
   const auto functions = read_rotor_functions(cfg);
@@ -57,6 +58,23 @@ void run_rotor_adjoint(const Config& cfg, const flow::FlowCase& c, const std::st
   const grids::Mesh& mesh = grid.dm.local;
   const flow::FlowGeometry& geometry = grid.geometry;
   const flow::ParallelContext parallel{&comm, &grid.dm};
+  // The blade parameterisation and its elasticity system are set up (and their input checked)
+  // before the primal runs (as apps/cmd_adjoint.cpp).
+  std::optional<grids::shape::ShapeParameterisation> shape;
+  std::optional<grids::shape::SurfaceToVolume> chain;
+  std::vector<int> shape_vars;
+  if (shape_spec) {
+    try {
+      shape.emplace(mesh, *shape_spec);
+    } catch (const InputError& e) {
+      RMDO_THROW(InputError, cfg.source_name() << ": [shape]: " << e.what());
+    }
+    shape_vars = grids::shape::requested_shape_variables(cfg, *shape);
+    grids::deformation::DeformationSolverParams dp;
+    dp.gmres.relative_tolerance = cfg.get<double>("shape.elasticity_tolerance");
+    dp.gmres.max_iterations = 20000;
+    chain.emplace(mesh, *shape, dp);
+  }
   fs::create_directories(c.output_dir);
 
   RunSummary summary;
@@ -153,6 +171,25 @@ void run_rotor_adjoint(const Config& cfg, const flow::FlowCase& c, const std::st
   extra["variables"] = {{"omega", "per unit of the non-dimensional rotation rate Omega* = Omega L / a_inf "
                                   "([rotor] tip_mach / radius), in the rotor's sense"},
                         {"tip_mach", "per unit tip Mach number (= d/domega / radius)"}};
+  if (shape) {
+    // Shape gradients at the reference shape D = 0 (the case grid is X(0)): the rotating-frame
+    // grid sensitivity (face speeds, source volumes, loads) through the elasticity transpose.
+    const double shape_start = clock.seconds();
+    const auto design = grids::shape::reference_design(*shape);
+    const auto sg = adj::rotor_shape_gradients(mesh, linear.linearisation(), ctx, q, functions, res.adjoints, *chain,
+                                               design, frozen);
+    for (std::size_t k = 0; k < functions.size(); ++k)
+      for (const int v : shape_vars) {
+        const auto& name = shape->names()[static_cast<std::size_t>(v)];
+        summary.gradient[functions[k].name][name] = sg.gradient[k][static_cast<std::size_t>(v)];
+        std::cout << functions[k].name << ": d/d" << name << " " << sg.gradient[k][static_cast<std::size_t>(v)] << "\n";
+      }
+    extra["shape_variables"] = shape->n_variables();
+    extra["variables"]["shape:twist:k"] = "per degree of twist at station k, nose up about [shape] span_direction";
+    extra["variables"]["shape:thickness:k:m"] = "per chord of bump m's thickness at station k";
+    extra["variables"]["shape:camber:k:m"] = "per chord of bump m's camber at station k";
+    extra["shape_wall_s"] = clock.seconds() - shape_start;
+  }
   extra["iterations"] = res.solve.iterations;
   extra["converged"] = res.solve.converged;
   extra["newton_steps"] = polish.steps;

@@ -6,8 +6,10 @@
 /// cmy and their composites (flow/adjoint/rotor_output_functions.hpp) — and their gradients with
 /// respect to the rotation rate: gradient.<f>.omega (per unit of the solver's Ω* = [rotor]
 /// tip_mach / radius, rad per unit of t a∞/L) and gradient.<f>.tip_mach (per unit M_tip)
-/// (flow/adjoint/rotor_sensitivities.hpp). One rank; no [shape] (the grid sensitivities of the
-/// face speeds are not linearised).
+/// (flow/adjoint/rotor_sensitivities.hpp); with a [shape] section (a blade's section
+/// parameterisation or an FFD lattice, grids/shape) also gradient.<f>.shape:* through the
+/// rotating-frame grid sensitivities and the elasticity transpose
+/// (flow/adjoint/rotor_shape_gradients.hpp; a frozen limiter keeps its frozen values). One rank.
 #include <string>
 
 #include "apps/commands.hpp"
