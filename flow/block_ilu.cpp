@@ -216,31 +216,46 @@ BlockIlu0::BlockIlu0(const FlowGeometry& g, bool reduce) : g_(g), n_(g.n_owned) 
 bool BlockIlu0::gather_reduced(const BlockJacobian& jac, std::span<const Block> diagonal) {
   const auto& E = g_.edges;
   const auto s = static_cast<std::size_t>(span_);
+  const auto source = [&](Index i, Index p, double& sign) -> const Block& {
+    const Index e = entry_edge_[static_cast<std::size_t>(p)];
+    sign = 1.0;
+    if (e < 0) return diagonal[static_cast<std::size_t>(i)];
+    if (E.nodes[e][0] == i) return jac.edge_right[static_cast<std::size_t>(e)];
+    sign = -1.0;
+    return jac.edge_left[static_cast<std::size_t>(e)];
+  };
+  // First the check, reading only (an extruded grid's span column couples at its first row):
+  // the span row of each diagonal block is the unit row, the span column of every other row
+  // that is not a strong row is zero.
+  for (Index i = 0; i < n_; ++i) {
+    const unsigned mask = g_.symmetry_mask[static_cast<std::size_t>(i)];
+    for (Index p = row_start_[i]; p < row_start_[i + 1]; ++p) {
+      double sign = 1.0;
+      const Block& a = source(i, p, sign);
+      const bool diag = p == diagonal_position_[static_cast<std::size_t>(i)];
+      if (diag)
+        for (std::size_t c = 0; c < 5; ++c)
+          if (a[5 * s + c] != (c == s ? 1.0 : 0.0)) return false;
+      for (std::size_t r = 0; r < 4; ++r) {
+        const auto rr = static_cast<std::size_t>(kept_[r]);
+        const bool strong = !diag && rr >= 1 && rr <= 3 && (mask & (1u << (rr - 1)));
+        if (!strong && a[5 * rr + s] != 0.0) return false;
+      }
+    }
+  }
   values4_.resize(column_.size());
   for (Index i = 0; i < n_; ++i) {
     const unsigned mask = g_.symmetry_mask[static_cast<std::size_t>(i)];
     for (Index p = row_start_[i]; p < row_start_[i + 1]; ++p) {
-      Block4& a = values4_[static_cast<std::size_t>(p)];
-      const Index e = entry_edge_[static_cast<std::size_t>(p)];
-      const Block* src = nullptr;
       double sign = 1.0;
-      if (e < 0) {
-        src = &diagonal[static_cast<std::size_t>(i)];
-        // The span row must be the unit row.
-        for (std::size_t c = 0; c < 5; ++c)
-          if ((*src)[5 * s + c] != (c == s ? 1.0 : 0.0)) return false;
-      } else if (E.nodes[e][0] == i) {
-        src = &jac.edge_right[static_cast<std::size_t>(e)];
-      } else {
-        src = &jac.edge_left[static_cast<std::size_t>(e)];
-        sign = -1.0;
-      }
+      const Block& a = source(i, p, sign);
+      const bool diag = p == diagonal_position_[static_cast<std::size_t>(i)];
+      Block4& b = values4_[static_cast<std::size_t>(p)];
       for (std::size_t r = 0; r < 4; ++r) {
         const auto rr = static_cast<std::size_t>(kept_[r]);
-        const bool strong = e >= 0 && rr >= 1 && rr <= 3 && (mask & (1u << (rr - 1)));
-        if ((*src)[5 * rr + s] != 0.0 && !strong) return false;  // the span column couples: no reduction
+        const bool strong = !diag && rr >= 1 && rr <= 3 && (mask & (1u << (rr - 1)));
         for (std::size_t c = 0; c < 4; ++c)
-          a[4 * r + c] = strong ? 0.0 : sign * (*src)[5 * rr + static_cast<std::size_t>(kept_[c])];
+          b[4 * r + c] = strong ? 0.0 : sign * a[5 * rr + static_cast<std::size_t>(kept_[c])];
       }
     }
   }
@@ -276,13 +291,30 @@ void BlockIlu0::gather_full(const BlockJacobian& jac, std::span<const Block> dia
 void BlockIlu0::factor(const BlockJacobian& jac, std::span<const Block> diagonal) {
   reduced_ = span_ > 0 && gather_reduced(jac, diagonal);
   if (reduced_) {
-    values_.clear();
+    if (!values_.empty()) std::vector<Block>().swap(values_);  // release the other storage
     factor_in_place<4>(n_, row_start_, column_, diagonal_position_, values4_);
     return;
   }
-  values4_.clear();
+  if (!values4_.empty()) std::vector<Block4>().swap(values4_);
   gather_full(jac, diagonal);
-  factor_in_place<5>(n_, row_start_, column_, diagonal_position_, values_);
+  // The 5×5 IKJ ILU(0) as it was before the reduced blocks (flow/block_lu.hpp's kernels; the
+  // template of factor_in_place<5> measured ~35 % slower on the extruded NACA 0012 grid).
+  std::vector<Index> where(static_cast<std::size_t>(n_), -1);  // column → position in row i
+  for (Index i = 0; i < n_; ++i) {
+    for (Index p = row_start_[i]; p < row_start_[i + 1]; ++p) where[static_cast<std::size_t>(column_[p])] = p;
+    for (Index p = row_start_[i]; p < diagonal_position_[i]; ++p) {
+      const Index k = column_[p];
+      Block& lik = values_[static_cast<std::size_t>(p)];
+      lik = block_multiply(lik, values_[static_cast<std::size_t>(diagonal_position_[k])]);
+      for (Index q = diagonal_position_[k] + 1; q < row_start_[k + 1]; ++q) {
+        const Index w = where[static_cast<std::size_t>(column_[q])];
+        if (w >= 0) block_multiply_subtract(lik, values_[static_cast<std::size_t>(q)], values_[static_cast<std::size_t>(w)]);
+      }
+    }
+    Block& d = values_[static_cast<std::size_t>(diagonal_position_[i])];
+    d = block_inverse(d);
+    for (Index p = row_start_[i]; p < row_start_[i + 1]; ++p) where[static_cast<std::size_t>(column_[p])] = -1;
+  }
 }
 
 void BlockIlu0::solve(std::span<const double> b, std::span<double> z) const {

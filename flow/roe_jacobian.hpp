@@ -120,7 +120,8 @@ void roe_flux_jacobian(const RoeParams& p, const Prim<Scalar>& left, const Prim<
 
   // Eigenvalues |θ − a|, |θ|, |θ + a| with Harten's fix; abs'(0) = +1 (Dual's convention).
   Scalar lam[3] = {theta - a, theta, theta + a};
-  G gl[3] = {};
+  G gl[3];
+  if constexpr (Span >= 0) gl[0] = gl[1] = gl[2] = G{};  // the skipped direction stays zero
   for (int c = 0; c < 5; ++c) {
     if (c == cs) continue;
     gl[0][c] = gtheta[c] - ga[c];
@@ -151,7 +152,8 @@ void roe_flux_jacobian(const RoeParams& p, const Prim<Scalar>& left, const Prim<
 
   // Wave strengths and their gradients with respect to R (gR) and to Δ = (Δρ, Δu, Δp) (gD).
   const Scalar inv_a2 = 1.0 / (a * a);
-  G gia2{};
+  G gia2;
+  if constexpr (Span >= 0) gia2 = G{};
   for (int c = 0; c < 5; ++c)
     if (c != cs) gia2[c] = -2.0 * inv_a2 / a * ga[c];
   const Scalar ra = rho * a;
@@ -161,7 +163,8 @@ void roe_flux_jacobian(const RoeParams& p, const Prim<Scalar>& left, const Prim<
   const Scalar b2 = drho - dp * inv_a2;
   const Scalar s2 = l2 * b2;
   const Scalar s4 = l2 * rho;
-  G s1R{}, s2R{}, s3R{}, s4R{};
+  G s1R, s2R, s3R, s4R;
+  if constexpr (Span >= 0) s1R = s2R = s3R = s4R = G{};
   for (int c = 0; c < 5; ++c) {
     if (c == cs) continue;
     const Scalar gra = (c == 0 ? a : Scalar(0.0)) + rho * ga[c];  // ∇(ρ̃ã)
@@ -185,7 +188,8 @@ void roe_flux_jacobian(const RoeParams& p, const Prim<Scalar>& left, const Prim<
   const Scalar udut = dot3(u, dut);
 
   // dR[row][c] = ∂d_row/∂R_c, dD[row][c] = ∂d_row/∂Δ_c of |Ã|Δw (Eq. F.8).
-  std::array<G, 5> dR{}, dD{};
+  std::array<G, 5> dR, dD;
+  if constexpr (Span >= 0) dR = dD = std::array<G, 5>{};
   for (int c = 0; c < 5; ++c) {
     if (c == cs) continue;
     dR[0][c] = s1R[c] + s2R[c] + s3R[c];
