@@ -211,6 +211,10 @@ BlockIlu0::BlockIlu0(const FlowGeometry& g, bool reduce) : g_(g), n_(g.n_owned) 
   if (span_ > 0)
     for (int c = 0, m = 0; c < 5; ++c)
       if (c != span_) kept_[static_cast<std::size_t>(m++)] = c;
+  // Both storages allocated here, as the 5×5 one was before the 4×4 blocks (not inside the first
+  // factor(), whose timing would carry the page faults); the first factor() releases the unused one.
+  values_.resize(column_.size());
+  if (span_ > 0) values4_.resize(column_.size());
 }
 
 bool BlockIlu0::gather_reduced(const BlockJacobian& jac, std::span<const Block> diagonal) {
