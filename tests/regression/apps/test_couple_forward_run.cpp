@@ -4,10 +4,12 @@
 // free stream with the blades on the trimmed motion, and its sliced loads, averaged over the
 // last quarter revolution, fill the 12 x 12 azimuth x airstation table that airloads_iterations.csv
 // shows next to the lifting line's. The blade's normal force summed over the table agrees
-// with the lifting line's to 25 % (a frame, sign or azimuth-mapping error would not). The trim
-// with f_LL + Δf that follows stops today in the CA's static start (coupling/README.md); when it
-// passes, its history row and the azimuth outputs (airloads.csv, tip_deflections.csv) are
-// checked too. Label slow (2-3 minutes on 2 loaded cores).
+// with the lifting line's to 25 % (a frame, sign or azimuth-mapping error would not). Then the
+// trim with f_LL + Δf (iteration 1), the second CFD half revolution and the third trim
+// (iteration 2: its start and march used to stop, structdyn/rotor.cpp; it runs now, and today
+// does not converge: its thrust falls past θ₀ ≈ 29°, coupling/README.md): both history rows and
+// the azimuth outputs (airloads.csv, tip_deflections.csv) are checked. Label slow (87-91 s user
+// CPU, 3-5 min wall on 2 cores at load ~15).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -57,7 +59,7 @@ TEST(CoupleForwardRun, SlowTinyForwardFlightFirstExchangeFillsTheAzimuthTable) {
   const auto out = fresh_dir("couple_forward_run");
   r = run_rotormdo("couple " + src + "/cases/uh60a/forward-c8534-tiny.toml --mode loose --output " + out.string() +
                    " --set grid.file=" + (grid_dir / "uh60a.lb8.ugrid").string() +
-                   " --set time.step_deg=30 --set time.subiterations=3 --set coupling.max_iterations=1");
+                   " --set time.step_deg=30 --set time.subiterations=3 --set coupling.max_iterations=2");
   ASSERT_NE(r.exit_code, 2) << r.output;  // 0 converged, 1 not converged or a CA trim that failed
   EXPECT_NE(r.output.find("forward flight mu 0.3645"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("12 steps/rev"), std::string::npos) << r.output;
@@ -73,13 +75,14 @@ TEST(CoupleForwardRun, SlowTinyForwardFlightFirstExchangeFillsTheAzimuthTable) {
   // Exchange 1: 12 azimuth samples x 12 airstations of f_CFD, f_LL, df, all finite; the CFD
   // normal force is positive on most of the table (the rotor lifts), not the same at every ψ.
   const auto ex = csv_of(out / "airloads_iterations.csv");
-  ASSERT_EQ(ex.size(), 1u + 12u * 12u);
+  ASSERT_EQ(ex.size(), 1u + 2u * 12u * 12u);  // exchanges 1 and 2, exchange 1 first
   const auto fn = column(ex[0], "Fn_CFD"), fn_ll = column(ex[0], "Fn_LL");
   int positive = 0;
   double sum_cfd = 0.0, sum_ll = 0.0;
   std::set<std::string> distinct;
-  for (std::size_t i = 1; i < ex.size(); ++i) {
+  for (std::size_t i = 1; i <= 144u; ++i) {
     ASSERT_EQ(ex[i].size(), ex[0].size());
+    ASSERT_EQ(ex[i][0], "1") << i;
     for (std::size_t c = 0; c < ex[i].size(); ++c) ASSERT_TRUE(std::isfinite(std::stod(ex[i][c]))) << i << " " << c;
     if (std::stod(ex[i][fn]) > 0.0) ++positive;
     distinct.insert(ex[i][fn]);
@@ -91,20 +94,31 @@ TEST(CoupleForwardRun, SlowTinyForwardFlightFirstExchangeFillsTheAzimuthTable) {
   EXPECT_GT(sum_ll, 0.0);
   EXPECT_NEAR(sum_cfd / sum_ll, 1.0, 0.25);
 
-  // One revolution of 30-deg steps, the last quarter (3 steps) in the averaging window.
+  // One revolution of 30-deg steps, the last quarter (3 steps) in the averaging window; then
+  // half a revolution (6 steps), all of it in the window (the later window, 0.5 rev).
   const auto fsteps = csv_of(out / "flow_steps.csv");
-  ASSERT_EQ(fsteps.size(), 13u);
+  ASSERT_EQ(fsteps.size(), 19u);
   const auto win = column(fsteps[0], "Window");
-  int in_window = 0;
-  for (std::size_t i = 1; i < fsteps.size(); ++i) in_window += std::stoi(fsteps[i][win]);
-  EXPECT_EQ(in_window, 3);
+  int in_window[2] = {0, 0};
+  for (std::size_t i = 1; i < fsteps.size(); ++i) in_window[i <= 12 ? 0 : 1] += std::stoi(fsteps[i][win]);
+  EXPECT_EQ(in_window[0], 3);
+  EXPECT_EQ(in_window[1], 6);
   EXPECT_NEAR(std::stod(fsteps[12][column(fsteps[0], "Psi[deg]")]), 360.0, 1e-6);
 
-  if (h.size() < 3u) return;  // the trim with Δf stopped (see the header)
   // Iteration 1: CFD coefficients and a finite Δf; outputs vs azimuth.
   EXPECT_GT(std::stod(h[2][column(h[0], "CT")]), 0.0);
   EXPECT_GT(std::stod(h[2][column(h[0], "df_rms")]), 0.0);
   EXPECT_TRUE(std::isfinite(std::stod(h[2][column(h[0], "theta0_deg")])));
+  // Iteration 1's trim converges on the targets (trim tolerance 1e-6, 10 iterations).
+  EXPECT_NEAR(std::stod(h[2][column(h[0], "CA_CT")]), 0.081 * sigma, 1.5e-6);
+  // Iteration 2: the third trim ran (its row is written; before, the CA's start or its march threw
+  // and the run ended without it); the second exchange's CFD window mean C_T (measured
+  // 6.545e-3) within 20 % of the target 6.69e-3, and a thrust change between the two CFD solves.
+  ASSERT_GE(h.size(), 4u) << r.output;
+  const double ct2 = std::stod(h[3][column(h[0], "CT")]);
+  EXPECT_NEAR(ct2, 0.081 * sigma, 0.2 * 0.081 * sigma);
+  EXPECT_TRUE(std::isfinite(std::stod(h[3][column(h[0], "dCT_rel")])));
+  EXPECT_GT(std::stod(h[3][column(h[0], "trim_iters")]), 0.0);
   const auto az = csv_of(out / "airloads.csv");
   ASSERT_GT(az.size(), 24u);
   EXPECT_EQ(az[0][1], "psi_deg");
