@@ -142,6 +142,7 @@ void run_loose(const CoupleArgs& args, ExitStatus& status) {
   hp.density = rho;
   hp.speed_of_sound = a_inf;
   hp.grid_unit_m = unit;
+  hp.rigid_region = cc.rigid_region;
   const rc::CaGridMap& map = cc.map;
   fs::create_directories(dir);
   HistoryCsv flow_history(dir / "flow_history.csv",

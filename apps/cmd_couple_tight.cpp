@@ -84,6 +84,7 @@ void run_couple_tight(const TightCoupleRequest& req, ExitStatus& status) {
   cp.speed_of_sound = a_inf;
   cp.grid_unit_m = unit;
   cp.deformation = fc.motion_spec.deformation;
+  cp.rigid_region = cc.rigid_region;
   rc::RotorTightCfd cfd(driver, spec.blade, rows, sd::BeamModel(rotor.blade), map, cp);
   // The CA sub-steps the coupling step (at most 10 deg each, the CA case's own step): Newton of
   // one 30-deg generalised-alpha step does not follow the impulsive change from the lifting

@@ -57,6 +57,10 @@ CouplingCase read_coupling_case(const std::string& case_file, const std::vector<
   c.unit = cfg.get<double>("coupling.grid_unit_m");
   c.density = cfg.get<double>("coupling.density");
   c.speed_of_sound = cfg.get<double>("coupling.speed_of_sound");
+  // Read whatever [motion] type is (the coupled grids have none, coupled or rotor): the schema
+  // refuses a negative distance naming the key.
+  c.rigid_region.enabled = cfg.get<bool>("motion.rigid_blade_region");
+  c.rigid_region.inner = cfg.get<double>("motion.rigid_blade_distance");
   const auto spacing = cfg.get<std::string>("coupling.airstation_spacing") == "cosine"
                            ? grids::rotor::StripSpacing::cosine
                            : grids::rotor::StripSpacing::uniform;

@@ -20,6 +20,7 @@
 #include "coupling/ca_blade_map.hpp"
 #include "flow/flow_case.hpp"
 #include "flow/rotor_coefficients.hpp"
+#include "grids/deformation/rotor_grid_motion.hpp"
 #include "grids/rotor/airstation_table.hpp"
 #include "grids/rotor/rotor_spec.hpp"
 #include "structdyn/beam_case.hpp"
@@ -46,6 +47,9 @@ struct CouplingCase {
   structdyn::BeamCase ca_case;
   structdyn::RotorDefinition rotor;               ///< the CA rotor with the coupling's flight condition and airstations
   coupling::CaGridMap map;
+  /// [motion] rigid_blade_region, rigid_blade_distance: the rigid blade regions T_r of every
+  /// RotorGridMotion the coupling builds (off by default: elasticity alone).
+  grids::deformation::RigidBladeRegion rigid_region;
 
   bool hover() const { return advance_ratio == 0.0; }
 };

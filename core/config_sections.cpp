@@ -225,10 +225,12 @@ void declare_motion_keys(ConfigSchema& schema) {
   s.real("deformation_tolerance", 1e-6, "rotor: relative GMRES tolerance of the deformation solve")
       .range(1e-14, 1e-2);
   s.boolean("rigid_blade_region", false,
-            "rotor: the grid within rigid_blade_distance of each blade (outboard of its root) moves with the blade's "
-            "rigid part (least-squares pitch, flap, lag), the elasticity takes the rest; false: elasticity alone");
+            "rotor and `rotormdo couple`: the grid within rigid_blade_distance of each blade (outboard of its root) "
+            "moves with the blade's rigid part (least-squares pitch, flap, lag), the elasticity takes the rest; false: "
+            "elasticity alone");
   s.real("rigid_blade_distance", 0.0,
-         "rotor: size of the rigid region around each blade; 0: 0.2 x the smallest distance between two blades")
+         "rotor and `rotormdo couple`: size of the rigid region around each blade; 0: 0.2 x the smallest distance "
+         "between two blades")
       .min(0.0)
       .units("grid");
   // pitch-plunge

@@ -60,7 +60,8 @@ HoverCfd::HoverCfd(grids::Mesh mesh, const grids::rotor::BladeGeometry<double>& 
   std::vector<std::string> patches;
   for (int b = 0; b < nb; ++b) patches.push_back(params_.blade_patch_prefix + std::to_string(b + 1));
   motion_ = std::make_unique<grids::deformation::RotorGridMotion>(mesh_, grids::deformation::RotorFrame{}, patches,
-                                                                  std::vector<double>{}, params_.deformation);
+                                                                  std::vector<double>{}, params_.deformation,
+                                                                  params_.rigid_region);
   for (int b = 0; b < nb; ++b) {
     const double psi = blade_azimuth(map_, b, 0.0);
     beams_.push_back(ca_beam_line(ca_.blade_model(), map_, psi));

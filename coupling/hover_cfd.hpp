@@ -57,6 +57,9 @@ struct HoverCfdParams {
   double grid_unit_m = 0.3048;               ///< metres per grid unit
   std::string blade_patch_prefix = "blade";  ///< blade b is patch <prefix><b+1>
   grids::deformation::DeformationSolverParams deformation;
+  /// Rigid blade regions T_r of the grid motion ([motion] rigid_blade_region, _distance; off:
+  /// elasticity alone, as before).
+  grids::deformation::RigidBladeRegion rigid_region;
 };
 
 /// Sectional loads of every blade (SI, section frames) of the last solve.

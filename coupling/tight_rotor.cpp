@@ -202,7 +202,7 @@ RotorTightCfd::RotorTightCfd(flow::UnsteadyDriver& driver, const grids::rotor::B
   } else {
     own_motion_ = std::make_unique<grids::deformation::RotorGridMotion>(mesh, grids::deformation::RotorFrame{},
                                                                         patches, std::vector<double>{},
-                                                                        params_.deformation);
+                                                                        params_.deformation, params_.rigid_region);
     motion_ = own_motion_.get();
   }
   for (int b = 0; b < rr.n_blades; ++b) {

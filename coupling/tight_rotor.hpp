@@ -83,6 +83,7 @@ struct RotorTightCfdParams {
   double grid_unit_m = 0.3048;              ///< metres per grid unit
   std::string blade_patch_prefix = "blade"; ///< blade b is patch <prefix><b+1> (when the driver has no rotor motion)
   grids::deformation::DeformationSolverParams deformation;  ///< idem
+  grids::deformation::RigidBladeRegion rigid_region;       ///< idem: T_r regions ([motion] rigid_blade_region)
 };
 
 /// Sectional loads [force per span, moment per span] of one blade in its moved strips, in the
@@ -102,8 +103,8 @@ class RotorTightCfd final : public TightCfd {
   /// step; `geometry`/`rows` the blade and airstation table of the grid, `model` the CA blade
   /// (beam reference line), `map` its placement in the grid. The driver's rotor grid motion is
   /// used when it has one ([motion] type = "rotor"), otherwise one is built on the driver's
-  /// reference grid with params.deformation. InputError for a missing blade patch, more than
-  /// one rank, a cw rotor or non-positive scales.
+  /// reference grid with params.deformation and params.rigid_region. InputError for a missing
+  /// blade patch, more than one rank, a cw rotor or non-positive scales.
   RotorTightCfd(flow::UnsteadyDriver& driver, const grids::rotor::BladeGeometry<double>& geometry,
                 const std::vector<grids::rotor::AirstationRow>& rows, const structdyn::BeamModel& model,
                 const CaGridMap& map, RotorTightCfdParams params);

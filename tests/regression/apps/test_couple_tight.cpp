@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -110,6 +111,40 @@ TEST(CoupleTight, CaStepsAtMostTenDegreesPerCouplingStep) {
   EXPECT_NE(r.output.find("(36/rev, CA 1 sub-steps)"), std::string::npos) << r.output;
   EXPECT_EQ(rmdo::read_summary(out / "summary.json").status, rmdo::RunStatus::converged);
   EXPECT_EQ(lines_of(out / "history.csv").size(), 3u);  // header + levels 0, 1
+}
+
+// The rigid blade regions T_r (issue 8 item 3, [motion] rigid_blade_region): the same blade
+// surfaces (motion transfer), the grid around each blade moved with its least-squares rigid
+// motion, the elasticity taking the rest; the loads change only through the volume grid near
+// the blades, by little (the elastic motion of 2 steps is small). A negative region size is
+// refused naming the key. Two 2-step runs, ~10 s wall, 4.3 s CPU on the loaded 2 cores.
+TEST(CoupleTight, RigidBladeRegionsMoveTheGridAndChangeTheLoadsLittle) {
+  const auto off = fresh_dir("couple_tight_rigid_off");
+  const auto on = fresh_dir("couple_tight_rigid_on");
+  auto r = run_rotormdo(tight_args(off, "--set time.steps=2"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = run_rotormdo(tight_args(on, "--set time.steps=2 --set motion.rigid_blade_region=true"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto s_off = rmdo::read_summary(off / "summary.json");
+  const auto s_on = rmdo::read_summary(on / "summary.json");
+  EXPECT_EQ(s_on.status, rmdo::RunStatus::converged);
+  for (const char* k : {"CT", "CP", "CMX", "CMY"}) {
+    const double a = s_off.forces.at(k), b = s_on.forces.at(k);
+    std::printf("%s elasticity alone %.10e, rigid blade regions %.10e, relative change %.2e\n", k, a, b,
+                std::abs(b - a) / std::abs(a));
+  }
+  const double ct_off = s_off.forces.at("CT"), ct_on = s_on.forces.at("CT");
+  EXPECT_NE(ct_on, ct_off);  // the option reaches the coupling's grid motion
+  // Same blade surfaces, a different volume grid (and grid speeds) near them: a small change
+  // (measured 2.2e-3 relative in C_T, 4.1e-3 in C_P; docs/verification.md); 1 % bounds it with
+  // room for platform round-off in this 3-sub-iteration transient.
+  EXPECT_NEAR(ct_on, ct_off, 1e-2 * std::abs(ct_off));
+  EXPECT_NEAR(s_on.forces.at("CP"), s_off.forces.at("CP"), 1e-2 * std::abs(s_off.forces.at("CP")));
+
+  r = run_rotormdo(tight_args(fresh_dir("couple_tight_rigid_bad"),
+                              "--set motion.rigid_blade_region=true --set motion.rigid_blade_distance=-0.5"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("rigid_blade_distance"), std::string::npos) << r.output;
 }
 
 TEST(CoupleTight, TimeStepThatDoesNotDivideTheRevolutionIsInputError) {
