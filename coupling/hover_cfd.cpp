@@ -131,11 +131,38 @@ CfdLoads HoverCfd::solve(int iteration) {
     // switch mean the same level in every exchange (a warm start's own R⁰ is orders smaller).
     flow::SolverProgress p;
     p.r0 = r0_;
+    // SER continued across solves (Eq. F.27): the CFL is the same function of the residual
+    // level in every solve, CFL = cfl_end (R_switch / R)^p with R_switch = R⁰ 10^−switch_orders,
+    // as the first solve's SER product telescopes to. Set as the switch CFL with R_switch as the
+    // "previous" residual, the first Newton iteration of a warm start takes the CFL the first
+    // solve had at that level, where restarting SER at cfl_end (as before) left the later solves
+    // at CFL 10^2–10^4 and 150 iterations without reaching 8 orders (coupling/README.md). A warm
+    // start above R_switch runs its point-implicit ramp as before (the ramp overrides p.cfl).
+    if (params_.solver.newton.enabled) {
+      p.cfl = params_.solver.cfl_end;
+      p.last_residual = r0_ * std::pow(10.0, -params_.solver.newton.switch_orders);
+    }
     hover.solver().set_progress(p);
   }
   if (hold) hover.solver().freeze_limiter(held_limiter_);
+  // Newton-phase stall back-off: a warm-started solve's Newton steps can stop making progress at
+  // a high CFL (the tiny case's solves 3 and 5 sat at 10^-5.85 and 10^-7.47, CFL 7e3-9e3, for
+  // their remaining 90-130 iterations: SER then holds the CFL where it is). When the residual
+  // fell by less than 0.1 order over `window` Newton iterations at a CFL above 10 cfl_end (solve
+  // 1's slow stretch near the switch, CFL 1e2, is left alone), every CFL of this solve is cut by
+  // 10 and SER grows it again from there.
+  constexpr int window = 8;
+  std::vector<double> newton_residuals;
   const auto result = hover.solver().solve([&](const flow::IterationRecord& r) {
     if (on_flow_iteration_) on_flow_iteration_(iteration, r);
+    if (!r.newton) return;
+    newton_residuals.push_back(r.residual_l2);
+    const std::size_t n = newton_residuals.size();
+    if (n > window && r.cfl > 10.0 * params_.solver.cfl_end &&
+        r.residual_l2 > std::pow(10.0, -0.1) * newton_residuals[n - 1 - window]) {
+      hover.solver().scale_cfl(0.1);
+      newton_residuals.clear();
+    }
   });
   if (solves_ == 1) r0_ = hover.solver().progress().r0;
   if (params_.limiter_solves > 0 && solves_ <= params_.limiter_solves && hover.solver().limiter_frozen())
