@@ -95,8 +95,17 @@ TEST(CoupleLoose, SlowTinyHoverTrimConvergesToTheTargetThrust) {
   // replace the lifting line's), the last by < 0.1 % of that.
   EXPECT_GT(h.at(1, "dtheta_deg"), 1.0);
   EXPECT_LT(h.at(last, "dtheta_deg"), 1e-3 * h.at(1, "dtheta_deg"));
-  // Every solve after the held limiter's reached the case's 8 orders (the stall is gone).
-  EXPECT_GT(h.at(last, "CFD_drop"), 8.0);
+  // Every solve reached the case's 8 orders below the free-stream residual in fewer than the
+  // case's 150 (later) flow iterations: before SER was continued across solves and stalled Newton
+  // phases cut their CFL (coupling/hover_cfd.cpp), solves 3 and 5 stopped at 3.6 and 5.3 orders.
+  // And every trim met the case's 1e-8 in C_T, so dtheta_deg is the loop's change, not the
+  // trim's tolerance (with 1e-6 the trim took no step from exchange 5 on).
+  for (std::size_t k = 1; k <= last; ++k) {
+    EXPECT_GT(h.at(k, "CFD_drop"), 8.0) << "exchange " << k;
+    EXPECT_LT(h.at(k, "CFD_iters"), k == 1 ? 300.0 : 150.0) << "exchange " << k;
+    // (both within 1e-8 of the target: k = 0 is the CA-alone trim)
+    EXPECT_LT(std::abs(h.at(k, "CA_CT") - h.at(0, "CA_CT")), 2e-8) << "exchange " << k;
+  }
   EXPECT_NEAR(s.forces.at("CT_over_sigma"), target, 0.01 * target);
   EXPECT_NEAR(s.forces.at("CT") / sigma, target, 0.01 * target);
   // The CA trims its hub moments to the trim tolerance (1e-6 of the case); the CFD's are those
