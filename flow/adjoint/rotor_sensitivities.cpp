@@ -4,6 +4,7 @@
 #include <complex>
 
 #include "core/errors.hpp"
+#include "flow/adjoint/complex_face_speed_change.hpp"
 #include "flow/adjoint/freestream_sensitivity.hpp"
 #include "flow/boundary_conditions.hpp"
 #include "flow/residual_impl.hpp"
@@ -22,10 +23,6 @@ double dot_owned(const RotorAdjointContext& ctx, std::span<const double> a, std:
   return comm != nullptr && comm->size() > 1 ? comm->all_reduce_sum(s) : s;
 }
 
-bool masked(const FlowGeometry& g, Index i, int k) {
-  return k >= 1 && k <= 3 && (g.symmetry_mask[static_cast<std::size_t>(i)] & (1u << (k - 1)));
-}
-
 /// dΩ*/dv: 1 for omega, 1/R for tip_mach (Ω* = M_tip / R).
 double rate_per_variable(const RotorAdjointContext& ctx, RotorVariable v) {
   return v == RotorVariable::omega ? 1.0 : 1.0 / ctx.outputs.rotor.radius;
@@ -36,64 +33,6 @@ std::array<double, 3> unit_rotation(const RotatingFrame& f) {
   const auto w = f.omega_vector();
   const double s = std::abs(f.omega);
   return {w[0] / s, w[1] / s, w[2] / s};
-}
-
-/// r += R(Q; s·(1 + i ε)) − R(Q; s) of the face-speed terms: each edge's Roe flux and each
-/// boundary flux at the complex face states of this evaluation (the residual's own gather and
-/// frozen-limiter reconstruction, repeated here because the residual takes its face speeds as
-/// real constants), with the complex face speed minus the real one; strong and ghost rows untouched.
-void add_complex_face_speed_change(const FlowGeometry& g, const ResidualParams& params, ResidualWorkspace<C>& ws,
-                                   const C& scale, std::span<C> r) {
-  const AleTerms& ale = *params.ale;
-  const bool second = params.reconstruction.order >= 2;
-  const bool limited = second && params.reconstruction.limiter != Limiter::none;
-  const double kappa = params.reconstruction.kappa;
-  const RoeFlux<C> roe{params.roe};
-  const Vec<C, 5> ones = {1.0, 1.0, 1.0, 1.0, 1.0};
-  std::vector<C> change(static_cast<std::size_t>(n_eq * g.n_nodes), C(0.0));
-  for (const Index e : g.active_edges) {
-    const Index i = g.edges.nodes[e][0], j = g.edges.nodes[e][1];
-    Prim<C> left = ws.prim[static_cast<std::size_t>(i)], right = ws.prim[static_cast<std::size_t>(j)];
-    if (second) {
-      const auto& rij = g.edge_vectors[e];
-      const auto qi = left.as_vector(), qj = right.as_vector();
-      const auto gi = flow::detail::grad_dot(&ws.gradients[15 * static_cast<std::size_t>(i)], rij, 1.0);
-      const auto gj = flow::detail::grad_dot(&ws.gradients[15 * static_cast<std::size_t>(j)], rij, -1.0);
-      Vec<C, 5> phil = ones, phir = ones;
-      if (limited)
-        for (int k = 0; k < 5; ++k) {
-          phil[k] = ws.limiter[static_cast<std::size_t>(10 * e + k)];
-          phir[k] = ws.limiter[static_cast<std::size_t>(10 * e + 5 + k)];
-        }
-      const auto wl = Prim<C>::from_vector(umuscl_extrapolate(qi, qj, gi, phil, kappa));
-      const auto wr = Prim<C>::from_vector(umuscl_extrapolate(qj, qi, gj, phir, kappa));
-      if (is_physical(wl) && is_physical(wr)) {
-        left = wl;
-        right = wr;
-      }
-    }
-    const double vs = ale.edge_face_speeds[static_cast<std::size_t>(e)];
-    const auto& area = g.metrics.edge_areas[e];
-    const auto fc = roe(left, right, area, C(vs) * scale);
-    const auto fr = roe(left, right, area, C(vs));
-    for (int k = 0; k < n_eq; ++k) {
-      change[static_cast<std::size_t>(n_eq * i + k)] += fc[k] - fr[k];
-      change[static_cast<std::size_t>(n_eq * j + k)] -= fc[k] - fr[k];
-    }
-  }
-  const Prim<double> winf = params.freestream.primitive(params.gas);
-  for (std::size_t ib = 0; ib < g.boundary.size(); ++ib) {
-    const auto& b = g.boundary[ib];
-    const FlowPatch& patch = g.patches[static_cast<std::size_t>(b.patch)];
-    const double vb = ale.boundary_face_speeds[ib];
-    const auto& w = ws.prim[static_cast<std::size_t>(b.node)];
-    const auto fc = boundary_flux(patch.kind, w, winf, b.area, params.gas, patch.values, C(vb) * scale);
-    const auto fr = boundary_flux(patch.kind, w, winf, b.area, params.gas, patch.values, C(vb));
-    for (int k = 0; k < n_eq; ++k) change[static_cast<std::size_t>(n_eq * b.node + k)] += fc[k] - fr[k];
-  }
-  for (Index i = 0; i < g.n_owned; ++i)
-    for (int k = 0; k < n_eq; ++k)
-      if (!masked(g, i, k)) r[static_cast<std::size_t>(n_eq * i + k)] += change[static_cast<std::size_t>(n_eq * i + k)];
 }
 
 }  // namespace
@@ -205,7 +144,9 @@ ComplexStepResult rotor_complex_step_derivatives(const RotorAdjointContext& ctx,
     std::fill(src.begin(), src.end(), C(0.0));
     add_rotating_frame_source<C>(g, omega, qc, src);
     for (std::size_t i = 0; i < n; ++i) rc[i] += scale * src[i];
-    add_complex_face_speed_change(g, rp, ws, scale, rc);
+    add_complex_face_speed_change(
+        g, g, rp, ws, [&](Index e) { return C(rp.ale->edge_face_speeds[static_cast<std::size_t>(e)]) * scale; },
+        [&](std::size_t ib) { return C(rp.ale->boundary_face_speeds[ib]) * scale; }, rc);
     if (correction.step(it, rc, qc, precondition, out)) break;
   }
   const auto loads = wall_loads<C>(g, std::span<const Prim<C>>(ws.prim), rp.gas, ctx.outputs.flow.forces);

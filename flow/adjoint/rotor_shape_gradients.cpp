@@ -5,6 +5,7 @@
 
 #include "core/dual.hpp"
 #include "core/errors.hpp"
+#include "flow/adjoint/complex_face_speed_change.hpp"
 #include "flow/adjoint/grid_sensitivity.hpp"
 #include "flow/adjoint/point_implicit.hpp"
 #include "flow/boundary_conditions.hpp"
@@ -149,61 +150,6 @@ void add_source(const FlowGeometry& g, const std::array<double, 3>& w, std::span
     for (int a = 0; a < 3; ++a)
       if (!masked(g, i, 1 + a)) r[5 * static_cast<std::size_t>(i) + 1 + static_cast<std::size_t>(a)] += v * s[a];
   }
-}
-
-/// r += R(Q; s_c) − R(Q; s_ale) of the face-speed terms on the active complex geometry: each
-/// edge's Roe flux and boundary flux at the complex face states of this evaluation (the residual's
-/// reconstruction with the active edge vectors and gradients), complex speed minus the held one.
-void add_complex_face_speed_change(const ActiveFlowGeometry<C>& ag, const FlowGeometry& g, const ResidualParams& params,
-                                   ResidualWorkspace<C>& ws, const ActiveFaceSpeeds<C>& sc, std::span<C> r) {
-  const AleTerms& ale = *params.ale;
-  const bool second = params.reconstruction.order >= 2;
-  const bool limited = second && params.reconstruction.limiter != Limiter::none;
-  const double kappa = params.reconstruction.kappa;
-  const RoeFlux<C> roe{params.roe};
-  const Vec<C, 5> ones = {1.0, 1.0, 1.0, 1.0, 1.0};
-  std::vector<C> change(static_cast<std::size_t>(n_eq * g.n_nodes), C(0.0));
-  for (const Index e : ag.active_edges) {
-    const Index i = ag.edges.nodes[e][0], j = ag.edges.nodes[e][1];
-    Prim<C> left = ws.prim[static_cast<std::size_t>(i)], right = ws.prim[static_cast<std::size_t>(j)];
-    if (second) {
-      const auto& rij = ag.edge_vectors[e];
-      const auto qi = left.as_vector(), qj = right.as_vector();
-      const auto gi = flow::detail::grad_dot(&ws.gradients[15 * static_cast<std::size_t>(i)], rij, 1.0);
-      const auto gj = flow::detail::grad_dot(&ws.gradients[15 * static_cast<std::size_t>(j)], rij, -1.0);
-      Vec<C, 5> phil = ones, phir = ones;
-      if (limited)
-        for (int k = 0; k < 5; ++k) {
-          phil[k] = ws.limiter[static_cast<std::size_t>(10 * e + k)];
-          phir[k] = ws.limiter[static_cast<std::size_t>(10 * e + 5 + k)];
-        }
-      const auto wl = Prim<C>::from_vector(umuscl_extrapolate(qi, qj, gi, phil, kappa));
-      const auto wr = Prim<C>::from_vector(umuscl_extrapolate(qj, qi, gj, phir, kappa));
-      if (is_physical(wl) && is_physical(wr)) {
-        left = wl;
-        right = wr;
-      }
-    }
-    const auto& area = ag.metrics.edge_areas[e];
-    const auto fc = roe(left, right, area, sc.edge[static_cast<std::size_t>(e)]);
-    const auto fr = roe(left, right, area, C(ale.edge_face_speeds[static_cast<std::size_t>(e)]));
-    for (int k = 0; k < n_eq; ++k) {
-      change[static_cast<std::size_t>(n_eq * i + k)] += fc[k] - fr[k];
-      change[static_cast<std::size_t>(n_eq * j + k)] -= fc[k] - fr[k];
-    }
-  }
-  const Prim<double> winf = params.freestream.primitive(params.gas);
-  for (std::size_t ib = 0; ib < ag.boundary.size(); ++ib) {
-    const auto& b = ag.boundary[ib];
-    const FlowPatch& patch = g.patches[static_cast<std::size_t>(b.patch)];
-    const auto& w = ws.prim[static_cast<std::size_t>(b.node)];
-    const auto fc = boundary_flux(patch.kind, w, winf, b.area, params.gas, patch.values, sc.boundary[ib]);
-    const auto fr = boundary_flux(patch.kind, w, winf, b.area, params.gas, patch.values, C(ale.boundary_face_speeds[ib]));
-    for (int k = 0; k < n_eq; ++k) change[static_cast<std::size_t>(n_eq * b.node + k)] += fc[k] - fr[k];
-  }
-  for (Index i = 0; i < g.n_owned; ++i)
-    for (int k = 0; k < n_eq; ++k)
-      if (!masked(g, i, k)) r[static_cast<std::size_t>(n_eq * i + k)] += change[static_cast<std::size_t>(n_eq * i + k)];
 }
 
 template <class S, class Geo>
@@ -569,7 +515,9 @@ ComplexStepResult rotor_complex_step_coordinate_derivatives(const RotorAdjointCo
     RMDO_CHECK(ws.bad_node < 0, AnalysisError, "rotor complex-step solve: non-physical state at node " << ws.bad_node);
     if (limited) rp.freeze_limiter = true;  // frozen at q (iteration 0 evaluates it at the real state)
     add_source<C, C>(g, omega, qc, ag.metrics.dual_volumes, rc);
-    add_complex_face_speed_change(ag, g, rp, ws, sc, rc);
+    add_complex_face_speed_change(
+        ag, g, rp, ws, [&](Index e) { return sc.edge[static_cast<std::size_t>(e)]; },
+        [&](std::size_t ib) { return sc.boundary[ib]; }, rc);
     if (correction.step(it, rc, qc, precondition, out)) break;
   }
   const auto c = active_rotor_coefficients<C>(ag, ctx.outputs, std::span<const Prim<C>>(ws.prim), C(ctx.outputs.rotor.tip_mach));
