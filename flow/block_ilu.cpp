@@ -321,22 +321,33 @@ void BlockIlu0::factor(const BlockJacobian& jac, std::span<const Block> diagonal
   }
 }
 
-void BlockIlu0::solve(std::span<const double> b, std::span<double> z) const {
-  if (!reduced_) {
-    solve_blocks<5>(n_, row_start_, column_, diagonal_position_, values_, b.data(), z.data());
-    return;
-  }
+void BlockIlu0::pack_reduced(std::span<const double> b) const {
   const auto n = static_cast<std::size_t>(n_);
   packed_b_.resize(4 * n);
   packed_z_.resize(4 * n);
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t m = 0; m < 4; ++m) packed_b_[4 * i + m] = b[5 * i + static_cast<std::size_t>(kept_[m])];
-  solve_blocks<4>(n_, row_start_, column_, diagonal_position_, values4_, packed_b_.data(), packed_z_.data());
+}
+
+void BlockIlu0::unpack_reduced(std::span<const double> b, std::span<double> z) const {
+  // The span column of every block is zero outside its unit diagonal entry, so A and Aᵀ both
+  // keep the unit row: z_span = b_span.
+  const auto n = static_cast<std::size_t>(n_);
   const auto s = static_cast<std::size_t>(span_);
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t m = 0; m < 4; ++m) z[5 * i + static_cast<std::size_t>(kept_[m])] = packed_z_[4 * i + m];
-    z[5 * i + s] = b[5 * i + s];  // the unit row
+    z[5 * i + s] = b[5 * i + s];
   }
+}
+
+void BlockIlu0::solve(std::span<const double> b, std::span<double> z) const {
+  if (!reduced_) {
+    solve_blocks<5>(n_, row_start_, column_, diagonal_position_, values_, b.data(), z.data());
+    return;
+  }
+  pack_reduced(b);
+  solve_blocks<4>(n_, row_start_, column_, diagonal_position_, values4_, packed_b_.data(), packed_z_.data());
+  unpack_reduced(b, z);
 }
 
 void BlockIlu0::solve_transposed(std::span<const double> b, std::span<double> z) const {
@@ -344,19 +355,10 @@ void BlockIlu0::solve_transposed(std::span<const double> b, std::span<double> z)
     solve_transposed_blocks<5>(n_, row_start_, column_, diagonal_position_, values_, b.data(), z.data());
     return;
   }
-  const auto n = static_cast<std::size_t>(n_);
-  packed_b_.resize(4 * n);
-  packed_z_.resize(4 * n);
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t m = 0; m < 4; ++m) packed_b_[4 * i + m] = b[5 * i + static_cast<std::size_t>(kept_[m])];
+  pack_reduced(b);
   solve_transposed_blocks<4>(n_, row_start_, column_, diagonal_position_, values4_, packed_b_.data(),
                              packed_z_.data());
-  // The span column of every block is zero outside its unit diagonal entry: Aᵀ keeps the unit row.
-  const auto s = static_cast<std::size_t>(span_);
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t m = 0; m < 4; ++m) z[5 * i + static_cast<std::size_t>(kept_[m])] = packed_z_[4 * i + m];
-    z[5 * i + s] = b[5 * i + s];
-  }
+  unpack_reduced(b, z);
 }
 
 }  // namespace rmdo::flow

@@ -57,6 +57,10 @@ class BlockIlu0 {
   int reduced_component() const { return reduced_ ? span_ : -1; }
 
  private:
+  /// The reduced (4×4) solves' right-hand side: b without its span rows, into packed_b_.
+  void pack_reduced(std::span<const double> b) const;
+  /// z from packed_z_, with the unit span rows z_span = b_span.
+  void unpack_reduced(std::span<const double> b, std::span<double> z) const;
   using Block4 = std::array<double, 16>;
   bool gather_reduced(const BlockJacobian& jacobian, std::span<const Block> diagonal);
   void gather_full(const BlockJacobian& jacobian, std::span<const Block> diagonal);
