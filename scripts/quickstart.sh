@@ -3,8 +3,8 @@
 # installs the Debian packages, builds, generates the built-in NACA 0012 O-grid,
 # inspects it (sizes, volumes, dual-closure check), partitions it, writes VTK for ParaView, and
 # runs a first Euler solution on a coarse NACA 0012 grid, then the tiny loose-coupling hover trim of
-# the UH-60A-like rotor (CFD/CA delta airloads, C_T/sigma = 0.07; 8 exchanges to the issue's stop
-# rule, ~5 min of CPU on one core, docs/performance.md "Coupling").
+# the UH-60A-like rotor (CFD/CA delta airloads, C_T/sigma = 0.07; the issue's stop
+# rule in 6 exchanges, ~3 min of CPU on one core, docs/performance.md "Coupling").
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/install-deps.sh"
