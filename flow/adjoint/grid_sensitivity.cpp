@@ -146,7 +146,8 @@ GeometryAdjoint GeometryAdjoint::zeros(const FlowGeometry& g) {
 
 void add_residual_geometry_adjoint(const FlowGeometry& g, const ResidualParams& params, std::span<const double> q,
                                    std::span<const double> psi, GeometryAdjoint& bar,
-                                   std::span<const double> eddy_viscosity, ParallelContext parallel) {
+                                   std::span<const double> eddy_viscosity, ParallelContext parallel,
+                                   const std::vector<double>* frozen_limiter) {
   if (parallel.comm != nullptr && parallel.comm->size() == 1) parallel = {};
   RMDO_CHECK(g.n_owned == g.n_nodes || parallel.comm != nullptr, InputError,
              "grid sensitivities of a partitioned grid (" << g.n_nodes - g.n_owned
@@ -163,10 +164,18 @@ void add_residual_geometry_adjoint(const FlowGeometry& g, const ResidualParams& 
   const Index n = g.n_nodes;
   ResidualWorkspace<double> ws;
   if (viscous) ws.eddy_viscosity.assign(eddy_viscosity.begin(), eddy_viscosity.end());
-  if (params.freeze_limiter) ws.limiter.assign(static_cast<std::size_t>(10 * g.edges.n_edges()), 1.0);
   std::vector<double> r(static_cast<std::size_t>(n_eq * n));
   ResidualParams live = params;
-  live.freeze_limiter = false;  // the limiter of this state, then held constant
+  if (frozen_limiter != nullptr) {
+    RMDO_CHECK(frozen_limiter->size() == static_cast<std::size_t>(10 * g.edges.n_edges()), InputError,
+               "grid sensitivities: " << frozen_limiter->size() << " frozen limiter values for "
+                                      << g.edges.n_edges() << " edges (10 per edge)");
+    ws.limiter = *frozen_limiter;
+    live.freeze_limiter = true;  // the primal's frozen values, held
+  } else {
+    if (params.freeze_limiter) ws.limiter.assign(static_cast<std::size_t>(10 * g.edges.n_edges()), 1.0);
+    live.freeze_limiter = false;  // the limiter of this state, then held constant
+  }
   compute_residual<double>(g, live, q, r, ws, parallel);  // partitioned: the ghosts' ∇w from their owners
   const bool limited = second && params.reconstruction.limiter != Limiter::none;
 

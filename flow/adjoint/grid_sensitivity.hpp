@@ -45,10 +45,13 @@ struct GeometryAdjoint {
 /// Euler, and with params.viscous.enabled the viscous fluxes too (viscous_grid_sensitivity.hpp;
 /// `eddy_viscosity` per node, empty = laminar). InputError for what the grid sensitivities do
 /// not cover (a partitioned grid without its `parallel` context, viscous on several ranks).
-/// Collective on parallel.comm when given.
+/// Collective on parallel.comm when given. The limiter is the one of q, held constant; with
+/// `frozen_limiter` (10 per edge) it is those values instead (a primal that froze its limiter
+/// and converged the frozen residual, e.g. the rotating-frame hover).
 void add_residual_geometry_adjoint(const FlowGeometry& g, const ResidualParams& params, std::span<const double> q,
                                    std::span<const double> psi, GeometryAdjoint& bar,
-                                   std::span<const double> eddy_viscosity = {}, ParallelContext parallel = {});
+                                   std::span<const double> eddy_viscosity = {}, ParallelContext parallel = {},
+                                   const std::vector<double>* frozen_limiter = nullptr);
 
 /// λ = w_i − w_j (5 values) of edge (i, j): the adjoint weight of an edge flux scattered +F to i
 /// and −F to j; false when it vanishes (the edge adds nothing).

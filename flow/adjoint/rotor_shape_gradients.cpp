@@ -79,88 +79,6 @@ const std::vector<double>& checked_limiter(const FlowGeometry& g, const std::vec
   return *limiter;
 }
 
-/// ψᵀ ∂R_F/∂X|_s of the Euler residual whose limiter the primal froze at `limiter` (10 per
-/// edge): the kernels of add_residual_geometry_adjoint (Roe + UMUSCL in Dual<16> per edge: S,
-/// r and the reconstruction increments; the boundary kernels in Dual<3>; the node-gradient
-/// operator's geometry adjoint), with the frozen values as constants instead of the limiter
-/// evaluated at q. Face speeds held.
-void add_frozen_limiter_geometry_adjoint(const FlowGeometry& g, const ResidualParams& params, std::span<const double> q,
-                                         std::span<const double> psi, const std::vector<double>& limiter,
-                                         GeometryAdjoint& bar) {
-  const Index n = g.n_nodes;
-  ResidualWorkspace<double> ws;
-  ws.limiter = limiter;
-  std::vector<double> r(static_cast<std::size_t>(n_eq * n));
-  compute_residual<double>(g, params, q, r, ws);  // primitives and gradients of q
-  std::vector<double> w(static_cast<std::size_t>(5 * n), 0.0);
-  for (Index i = 0; i < g.n_owned; ++i)
-    for (int k = 0; k < 5; ++k)
-      if (!masked(g, i, k)) w[5 * static_cast<std::size_t>(i) + static_cast<std::size_t>(k)] = psi[5 * static_cast<std::size_t>(i) + static_cast<std::size_t>(k)];
-  std::vector<double> gbar(static_cast<std::size_t>(15 * n), 0.0);
-  using D = Dual<16>;
-  const RoeFlux<D> roe{params.roe};
-  const double kappa = params.reconstruction.kappa;
-  for (const Index e : g.active_edges) {
-    const Index i = g.edges.nodes[e][0], j = g.edges.nodes[e][1];
-    double lam[5];
-    if (!edge_adjoint_difference(w, i, j, lam)) continue;
-    std::array<D, 3> sa, rv;
-    for (int d = 0; d < 3; ++d) {
-      sa[static_cast<std::size_t>(d)] = D::variable(g.metrics.edge_areas[e][d], d);
-      rv[static_cast<std::size_t>(d)] = D::variable(g.edge_vectors[e][d], 3 + d);
-    }
-    const auto pi = ws.prim[static_cast<std::size_t>(i)].as_vector(), pj = ws.prim[static_cast<std::size_t>(j)].as_vector();
-    Vec<D, 5> qi, qj, ti, tj, phil, phir;
-    for (int k = 0; k < 5; ++k) qi[k] = D(pi[k]), qj[k] = D(pj[k]);
-    Prim<D> left = Prim<D>::from_vector(qi), right = Prim<D>::from_vector(qj);
-    for (int v = 0; v < 5; ++v) {
-      const double* gi = &ws.gradients[15 * static_cast<std::size_t>(i) + 3 * static_cast<std::size_t>(v)];
-      const double* gj = &ws.gradients[15 * static_cast<std::size_t>(j) + 3 * static_cast<std::size_t>(v)];
-      ti[v] = gi[0] * rv[0] + gi[1] * rv[1] + gi[2] * rv[2] + D::variable(0.0, 6 + v);
-      tj[v] = -1.0 * (gj[0] * rv[0] + gj[1] * rv[1] + gj[2] * rv[2]) + D::variable(0.0, 11 + v);
-      phil[v] = D(limiter[static_cast<std::size_t>(10 * e + v)]);
-      phir[v] = D(limiter[static_cast<std::size_t>(10 * e + 5 + v)]);
-    }
-    const auto wl = Prim<D>::from_vector(umuscl_extrapolate(qi, qj, ti, phil, kappa));
-    const auto wr = Prim<D>::from_vector(umuscl_extrapolate(qj, qi, tj, phir, kappa));
-    if (is_physical(wl) && is_physical(wr)) {  // else the residual's first-order fallback
-      left = wl;
-      right = wr;
-    }
-    const double vs = params.ale ? params.ale->edge_face_speeds[static_cast<std::size_t>(e)] : 0.0;
-    const Cons<D> f = roe(left, right, sa, D(vs));
-    D j_e(0.0);
-    for (int k = 0; k < 5; ++k) j_e += lam[k] * f[k];
-    for (int d = 0; d < 3; ++d) {
-      bar.edge_areas[e][d] += j_e.deriv(d);
-      bar.edge_vectors[e][d] += j_e.deriv(3 + d);
-    }
-    const auto& rr = g.edge_vectors[e];
-    for (int v = 0; v < 5; ++v)
-      for (int d = 0; d < 3; ++d) {
-        gbar[15 * static_cast<std::size_t>(i) + 3 * static_cast<std::size_t>(v) + static_cast<std::size_t>(d)] += j_e.deriv(6 + v) * rr[d];
-        gbar[15 * static_cast<std::size_t>(j) + 3 * static_cast<std::size_t>(v) + static_cast<std::size_t>(d)] -= j_e.deriv(11 + v) * rr[d];
-      }
-  }
-  using D3 = Dual<3>;
-  const Prim<double> winf = params.freestream.primitive(params.gas);
-  for (std::size_t ib = 0; ib < g.boundary.size(); ++ib) {
-    const auto& b = g.boundary[ib];
-    const auto pw = ws.prim[static_cast<std::size_t>(b.node)].as_vector();
-    Vec<D3, 5> wd;
-    for (int k = 0; k < 5; ++k) wd[k] = D3(pw[k]);
-    std::array<D3, 3> a;
-    for (int d = 0; d < 3; ++d) a[static_cast<std::size_t>(d)] = D3::variable(b.area[static_cast<std::size_t>(d)], d);
-    const FlowPatch& patch = g.patches[static_cast<std::size_t>(b.patch)];
-    const double vb = params.ale ? params.ale->boundary_face_speeds[ib] : 0.0;
-    const auto f = boundary_flux(patch.kind, Prim<D3>::from_vector(wd), winf, a, params.gas, patch.values, D3(vb));
-    D3 jb(0.0);
-    for (int k = 0; k < 5; ++k) jb += w[5 * static_cast<std::size_t>(b.node) + static_cast<std::size_t>(k)] * f[k];
-    for (int d = 0; d < 3; ++d) bar.boundary[ib][static_cast<std::size_t>(d)] += jb.deriv(d);
-  }
-  add_gradient_geometry_adjoint(g, params.gradient, ws.prim, ws.gradients, gbar, bar);
-}
-
 }  // namespace
 
 template <class Scalar>
@@ -275,12 +193,8 @@ std::vector<double> rotor_coordinate_sensitivity(const grids::Mesh& mesh, const 
   const ResidualParams& rp = ctx.outputs.flow.residual;
   GeometryAdjoint bar = GeometryAdjoint::zeros(g);
   // Face speeds held (Eq. AR.10); a limiter the primal froze keeps its frozen values.
-  if (frozen_limited(rp)) {
-    add_frozen_limiter_geometry_adjoint(g, rp, q, psi, checked_limiter(g, frozen_limiter, "rotor grid sensitivity"),
-                                        bar);
-  } else {
-    add_residual_geometry_adjoint(g, rp, q, psi, bar);
-  }
+  add_residual_geometry_adjoint(g, rp, q, psi, bar, {}, {},
+                                frozen_limited(rp) ? &checked_limiter(g, frozen_limiter, "rotor grid sensitivity") : nullptr);
   // Source V_i Ω × m_i: ∂/∂V_i = ψ_i · (Ω × m_i) on the rows it reaches.
   const auto w = ctx.frame.omega_vector();
   for (Index i = 0; i < g.n_owned; ++i) {
