@@ -3,6 +3,7 @@
 /// section parameterisation (twist, thickness and camber bumps) or a free-form deformation
 /// lattice. X_s(D) and its exact derivatives dX_s/dD (tangent and transpose) from Dual<1>
 /// instantiations of the same template (docs/theory.md, Eqs. SH.1–SH.7).
+#include <array>
 #include <complex>
 #include <optional>
 #include <span>
@@ -19,12 +20,34 @@ namespace rmdo::grids::shape {
 
 enum class ShapeKind { section, ffd };
 
+/// A surface that carries the same shape change as the parameterised one, being its rigid
+/// rotation by `angle_rad` about the spec's copy axis (the other blades of a rotor).
+struct ShapeCopy {
+  std::string patch;
+  double angle_rad = 0.0;  ///< right-handed about ShapeSpec::copy_axis, from the base surface
+};
+
 struct ShapeSpec {
   ShapeKind kind = ShapeKind::section;
   std::vector<std::string> patches;   ///< the moving surface (patch names of the mesh)
   SectionShapeParams section;
   FfdParams ffd;
+  /// Rigid copies (rotor blades 2..N of a blade-1 parameterisation): each copy node is rotated
+  /// by −angle into the base surface's frame, the parameterisation (its sections found on the
+  /// base surface; an FFD lattice fixed about the base) is evaluated there and the displacement
+  /// rotated back, X_c(D) = X̂_c + R_c (X_b(D; R_cᵀ X̂_c) − R_cᵀ X̂_c): every copy changes as the
+  /// base does, dX_c/dD = R_c dX_b/dD, and D = 0 reproduces it bit for bit (docs/theory.md SH.11).
+  std::vector<ShapeCopy> copies;
+  Point copy_center{0.0, 0.0, 0.0};
+  Point copy_axis{0.0, 0.0, 1.0};
 };
+
+/// The rotor's other blades as copies of the one blade patch `base` (patches blade1..bladeN of
+/// `rotormdo grid rotor`): every other patch named blade<k> becomes a copy whose angle is that
+/// of its surface nodes' centroid about (center, axis) relative to the base patch's centroid.
+/// InputError naming the patch when `base` is not a blade patch or a blade has no nodes.
+std::vector<ShapeCopy> rotor_blade_copies(const Mesh& mesh, const std::string& base, const Point& center,
+                                          const Point& axis);
 
 class ShapeParameterisation {
  public:
@@ -57,11 +80,21 @@ class ShapeParameterisation {
  private:
   void build(const Mesh& mesh, std::span<const Point> whole_surface);
 
+  /// One parameterised group of surface nodes: the base (copy = −1) or a rigid copy.
+  struct Group {
+    int copy = -1;
+    std::vector<std::size_t> slots;   ///< positions of its nodes in nodes_
+    std::vector<Point> reference;     ///< the nodes' own reference positions
+    std::vector<Point> reference_in_base;  ///< the same rotated into the base frame (R_cᵀ)
+    std::array<double, 9> rotation{}; ///< R_c (row-major): base frame → this copy
+    std::optional<SectionShape> section;
+    std::optional<FfdLattice> ffd;
+  };
+
   ShapeSpec spec_;
   std::vector<Index> nodes_;
   std::vector<std::string> names_;
-  std::optional<SectionShape> section_;
-  std::optional<FfdLattice> ffd_;
+  std::vector<Group> groups_;
 };
 
 /// A design vector of zeros (the reference shape).

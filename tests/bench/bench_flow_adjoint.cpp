@@ -86,6 +86,11 @@ struct Options {
   double adjoint_cfl = 200.0;
   int restart = 80;
   bool case_freeze = false;  // --case-freeze-limiter: keep the case's newton_freeze_limiter
+  // O-grid: --mirrored-split (prism split mirrored about the chord, a mirror-symmetric grid)
+  // and --naca-te modified|extended (the closed -0.1036 section of chord 1, or Vassberg &
+  // Jameson's open equation continued to its root), as `rotormdo grid airfoil`.
+  bool mirrored_split = false;
+  std::string naca_te = "modified";
 };
 
 struct Setup {
@@ -121,7 +126,11 @@ std::unique_ptr<Setup> make_setup(const Options& o, double alpha) {
   p.first_spacing = 2e-3;
   p.trailing_edge = grids::TrailingEdgeShape::sharp;
   p.wall_bc = 3000;
-  s->mesh = grids::generate_airfoil_ogrid(grids::naca_section("0012", true), p);
+  p.mirrored_split = o.mirrored_split;
+  RMDO_CHECK(o.naca_te == "modified" || o.naca_te == "extended", InputError,
+             "bench_flow_adjoint --naca-te: expected modified or extended, got '" << o.naca_te << "'");
+  const auto section = o.naca_te == "extended" ? grids::naca_section_extended("0012") : grids::naca_section("0012", true);
+  s->mesh = grids::generate_airfoil_ogrid(section, p);
   s->geom = build_flow_geometry(s->mesh);
   s->g = &s->geom;
   s->ctx.geometry = &s->geom;
@@ -234,13 +243,14 @@ nlohmann::json table3(const Options& o) {
   // α = 0, M = 0.5: NK primal to 10 orders, Newton polish to round-off, adjoints of CL and
   // CM about the leading edge (HMB's Table 3 moments fit −CLα/4, a leading-edge reference)
   // and about the quarter chord.
+  const double c0 = cpu_seconds();
   auto s = make_setup(o, 0.0);
   const auto comm = Communicator::serial();
   SteadySolver solver(s->geom, s->ctx.residual, primal_params(true), s->ctx.forces, comm);
   solver.initialise_freestream();
-  solver.solve();
+  const auto primal = solver.solve();
   std::vector<double> q = solver.state();
-  newton_polish(s->geom, s->ctx.residual, q);
+  const auto polish = newton_polish(s->geom, s->ctx.residual, q);
   FlowLinearSolver lin(s->geom, s->ctx.residual, q, {LinearMethod::gmres, {200.0, 4}, 6000, 10.0, 80, true});
   OutputContext le = s->ctx;
   le.forces.moment_point = {0.0, 0.0, 0.0};
@@ -253,6 +263,14 @@ nlohmann::json table3(const Options& o) {
   const double per_rad = 180.0 / std::numbers::pi;
   nlohmann::json j;
   j["grid"] = std::to_string(o.around) + "x" + std::to_string(o.layers);
+  j["mirrored_split"] = o.mirrored_split;
+  j["naca_te"] = o.naca_te;
+  j["primal_iterations"] = primal.iterations;
+  j["primal_orders"] = primal.orders_dropped;
+  j["polish_residual"] = polish.residual_l2.empty() ? 0.0 : polish.residual_l2.back();
+  j["adjoint_iterations"] = qc.solve.iterations;
+  j["adjoint_orders"] = qc.solve.orders_dropped;
+  j["cpu_s"] = cpu_seconds() - c0;
   j["nodes"] = s->geom.n_nodes;
   j["CL"] = qc.functions[0].value;
   j["CD"] = qc.functions[1].value;
@@ -304,6 +322,10 @@ int main(int argc, char** argv) {
     else if (a == "--set") o.overrides.push_back(keep(next()));
     else if (a == "--adjoint-cfl") o.adjoint_cfl = std::stod(keep(next()));
     else if (a == "--restart") o.restart = std::stoi(keep(next()));
+    else if (a == "--mirrored-split") {
+      o.mirrored_split = true;
+      pass.push_back(a);
+    } else if (a == "--naca-te") o.naca_te = keep(next());
     else if (a == "--case-freeze-limiter") {
       o.case_freeze = true;
       pass.push_back(a);

@@ -245,6 +245,99 @@ TEST(ShapeSection, PartOfTheSurfaceTakesTheWholeSurfacesSections) {
   EXPECT_THROW(SectionShape(stray, p, whole), InputError);
 }
 
+// A rotor's blades change alike: three copies of the 5-section blade (span along y from
+// r = 0.3, rotated by 0, 120° and 240° about the z axis), blade1 parameterised, blade2 and
+// blade3 its rigid copies (rotor_blade_copies finds their angles from the patch centroids).
+// D = 0 reproduces every blade bit for bit; each copy node moves by R_c times its blade-1
+// twin's displacement (sections, and an FFD lattice about blade 1); the derivatives of the
+// whole three-blade surface pass the complex-step and dot-product checks; a patch that is not
+// a rotated copy (shifted 0.05 along its span) is refused.
+Mesh three_blades(double blade3_shift) {
+  Mesh m;
+  const auto b = blade_points();
+  const double pi = 3.14159265358979323846;
+  for (int k = 0; k < 3; ++k) {
+    const double psi = 2.0 * pi * k / 3.0, c = std::cos(psi), sn = std::sin(psi);
+    const Index off = static_cast<Index>(m.coords.size());
+    for (const auto& p : b) {
+      const double x = p[0], y = p[1] + 0.3 + (k == 2 ? blade3_shift : 0.0);
+      m.coords.push_back({c * x - sn * y, sn * x + c * y, p[2]});
+    }
+    m.patches.push_back({k + 1, 3000, "blade" + std::to_string(k + 1)});
+    for (std::size_t n = 0; n + 2 < b.size(); n += 3) {
+      m.tris.push_back({off + static_cast<Index>(n), off + static_cast<Index>(n + 1), off + static_cast<Index>(n + 2)});
+      m.tri_tags.push_back(k + 1);
+    }
+    if (b.size() % 3 != 0) {  // the last nodes: one more triangle ending at the last node
+      const Index last = off + static_cast<Index>(b.size()) - 1;
+      m.tris.push_back({last - 2, last - 1, last});
+      m.tri_tags.push_back(k + 1);
+    }
+  }
+  return m;
+}
+
+ShapeSpec blade1_spec(const Mesh& m, ShapeKind kind) {
+  ShapeSpec spec;
+  spec.kind = kind;
+  spec.patches = {"blade1"};
+  spec.section.origin = {0.25, 0.0, 0.0};
+  spec.section.span_direction = {0.0, 1.0, 0.0};
+  spec.section.stations = {0.3, 0.8, 1.3};
+  spec.section.n_bumps = 2;
+  spec.ffd.origin = {-0.1, 0.2, -0.2};
+  spec.ffd.extent = {1.3, 1.2, 0.4};
+  spec.ffd.degree = {2, 1, 1};
+  spec.ffd.components = {true, false, true};
+  spec.copies = rotor_blade_copies(m, "blade1", {0.0, 0.0, 0.0}, {0.0, 0.0, 2.0});
+  spec.copy_axis = {0.0, 0.0, 2.0};
+  return spec;
+}
+
+TEST(ShapeSection, RotorBladeCopiesChangeEveryBladeAlike) {
+  const Mesh m = three_blades(0.0);
+  const double pi = 3.14159265358979323846;
+  const auto copies = rotor_blade_copies(m, "blade1", {0.0, 0.0, 0.0}, {0.0, 0.0, 1.0});
+  ASSERT_EQ(copies.size(), 2u);
+  EXPECT_EQ(copies[0].patch, "blade2");
+  EXPECT_NEAR(copies[0].angle_rad, 2.0 * pi / 3.0, 1e-12);
+  EXPECT_NEAR(copies[1].angle_rad, -2.0 * pi / 3.0, 1e-12);  // 240° = −120°
+  EXPECT_THROW(rotor_blade_copies(m, "rotor", {0.0, 0.0, 0.0}, {0.0, 0.0, 1.0}), InputError);
+  const Index nb = static_cast<Index>(blade_points().size());
+  for (const ShapeKind kind : {ShapeKind::section, ShapeKind::ffd}) {
+    const ShapeParameterisation shape(m, blade1_spec(m, kind));
+    ASSERT_EQ(shape.surface_nodes().size(), static_cast<std::size_t>(3 * nb));  // every blade moves
+    const int nv = shape.n_variables();
+    std::vector<double> d(static_cast<std::size_t>(nv));
+    for (int k = 0; k < nv; ++k) d[k] = kind == ShapeKind::ffd ? 0.01 * std::sin(1.0 + k) : k < 3 ? 2.0 - k : 0.004 * (k - 8);
+    const auto x0 = shape.surface<double>(reference_design(shape));
+    const auto x = shape.surface<double>(d);
+    double moved = 0.0, worst = 0.0;
+    for (Index n = 0; n < nb; ++n) {
+      const Point u1 = {x[n][0] - x0[n][0], x[n][1] - x0[n][1], x[n][2] - x0[n][2]};
+      moved = std::max(moved, std::hypot(u1[0], u1[1], u1[2]));
+      for (int k = 0; k < 3; ++k) {
+        const std::size_t i = static_cast<std::size_t>(k * nb + n);
+        ASSERT_EQ(shape.surface_nodes()[i], k * nb + n);
+        for (int c = 0; c < 3; ++c) EXPECT_EQ(x0[i][c], m.coords[i][c]);  // D = 0: bit for bit
+        const double psi = 2.0 * pi * k / 3.0, cs = std::cos(psi), sn = std::sin(psi);
+        const Point want = {cs * u1[0] - sn * u1[1], sn * u1[0] + cs * u1[1], u1[2]};
+        for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(x[i][c] - x0[i][c] - want[c]));
+      }
+    }
+    EXPECT_GT(moved, 1e-3);
+    EXPECT_LE(worst, 1e-14 * std::max(1.0, moved)) << (kind == ShapeKind::ffd ? "ffd" : "section");
+    check_derivatives(shape, d);
+  }
+  // Not a copy: blade 3 shifted along its span lies in no section of blade 1.
+  const Mesh bad = three_blades(0.05);
+  EXPECT_THROW(ShapeParameterisation(bad, blade1_spec(bad, ShapeKind::section)), InputError);
+  // A patch that is both the surface and a copy.
+  auto twice = blade1_spec(m, ShapeKind::section);
+  twice.copies.push_back({"blade1", 0.5});
+  EXPECT_THROW(ShapeParameterisation(m, twice), InputError);
+}
+
 TEST(ShapeFfd, LatticeIsLinearAndReproducesTranslation) {
   const Mesh m = small_ogrid();
   ShapeSpec spec;
