@@ -232,11 +232,8 @@ void run_adjoint(const AdjointArgs& args, ExitStatus& status) {
     sa->initialise_freestream();
     solver.attach_turbulence(*sa);
   }
-  bool first = true;
   const auto primal = solver.solve([&](const flow::IterationRecord& r) {
-    if (first) summary.residual.initial = r.residual_rms[0];
-    first = false;
-    summary.residual.final = r.residual_rms[0];
+    summary.residual.record(r.residual_rms[0]);  // initial, maximum, final
     summary.iterations = r.iteration;
     std::vector<double> row = {static_cast<double>(r.iteration), log10_or_floor(r.residual_rms[0])};
     if (rans) row.push_back(log10_or_floor(r.residual_nut_rms));

@@ -92,11 +92,8 @@ void run_rotor_adjoint(const Config& cfg, const flow::FlowCase& c, const std::st
   solver.initialise_freestream();
   ProgressTable table({{"Iter", 6, "d"}, {"log10(R_rho)", 12, ".4f"}, {"CT", 12, ".7f"},
                        {"CQ", 12, ".7f"}, {"FM", 10, ".5f"}, {"Wall[s]", 9, ".2f"}});
-  bool first = true;
   const auto primal = solver.solve([&](const flow::IterationRecord& r) {
-    if (first) summary.residual.initial = r.residual_rms[0];
-    first = false;
-    summary.residual.final = r.residual_rms[0];
+    summary.residual.record(r.residual_rms[0]);  // initial, maximum, final
     summary.iterations = r.iteration;
     const auto rc = flow::rotor_coefficients(r.forces, c.forces, *c.rotor);
     for (const auto& line : table.next({static_cast<double>(r.iteration), log10_or_floor(r.residual_rms[0]), rc.ct,

@@ -244,11 +244,8 @@ void run_flow(const FlowArgs& args, ExitStatus& status) {
   const auto rotor_forces = [&](const flow::ForceResult& f) {
     return c.periodic_sector ? flow::periodic_rotor_forces(f, grid.dm.periodic, c.residual.freestream, c.forces) : f;
   };
-  bool first = true;
   auto on_iteration = [&](const flow::IterationRecord& r) {
-    if (first) summary.residual.initial = r.residual_rms[0];
-    first = false;
-    summary.residual.final = r.residual_rms[0];
+    summary.residual.record(r.residual_rms[0]);  // initial, maximum, final
     summary.iterations = r.iteration;
     std::vector<double> row = {static_cast<double>(r.iteration), log10_or_floor(r.residual_rms[0]),
                                      log10_or_floor(r.residual_rms[1]), log10_or_floor(r.residual_rms[2]),

@@ -29,9 +29,21 @@ RunStatus parse_run_status(std::string_view name) {
 
 int exit_code_for(RunStatus status) { return status == RunStatus::converged ? exit_success : exit_run_failed; }
 
+void RunSummary::Residual::record(double value) {
+  if (!std::isfinite(value)) {
+    final = value;
+    return;
+  }
+  if (!std::isfinite(initial)) initial = value;
+  if (!std::isfinite(maximum) || value > maximum) maximum = value;
+  final = value;
+}
+
 double RunSummary::Residual::orders_dropped() const {
-  if (!(std::isfinite(initial) && std::isfinite(final) && initial > 0 && final > 0)) return unknown;
-  return std::log10(initial / final);
+  double reference = initial;
+  if (std::isfinite(maximum) && (!std::isfinite(reference) || maximum > reference)) reference = maximum;
+  if (!(std::isfinite(reference) && std::isfinite(final) && reference > 0 && final > 0)) return unknown;
+  return std::log10(reference / final);
 }
 
 namespace {
@@ -61,6 +73,7 @@ nlohmann::ordered_json to_json(const RunSummary& s) {
   j["iterations"] = s.iterations;
   j["time_steps"] = s.time_steps;
   j["residual"] = {{"initial", number(s.residual.initial)},
+                   {"maximum", number(s.residual.maximum)},
                    {"final", number(s.residual.final)},
                    {"orders_dropped", number(s.residual.orders_dropped())}};
   j["forces"] = number_map(s.forces);
@@ -151,6 +164,7 @@ RunSummary summary_from_json(const nlohmann::json& j, const std::string& source)
   const auto& residual = r.at(j, "residual", "");
   s.residual.initial = r.real(residual, "initial", "residual.");
   s.residual.final = r.real(residual, "final", "residual.");
+  if (residual.contains("maximum")) s.residual.maximum = r.real(residual, "maximum", "residual.");  // since session 7
   s.forces = r.number_map(j, "forces");
   s.probes = r.number_map(j, "probes");
   if (j.contains("window")) {

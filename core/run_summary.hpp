@@ -48,9 +48,15 @@ struct RunSummary {
   std::int64_t time_steps = 0;  ///< physical time steps (0 for a steady run)
 
   struct Residual {
-    double initial = unknown;  ///< L2 norm of the density residual at the first iteration
+    double initial = unknown;  ///< density residual (the flow commands: RMS over the nodes), first iteration
+    double maximum = unknown;  ///< ... its largest value over the iterations (≥ initial)
     double final = unknown;    ///< ... at the last iteration
-    /// log10(initial / final) when both are positive and finite, else null.
+    /// Records one iteration's value: the first sets `initial`, each raises `maximum` and sets
+    /// `final`. Non-finite values (a diverged step) set `final` only.
+    void record(double value);
+    /// log10(reference / final), reference = the larger of `initial` and `maximum` (the drop
+    /// from the peak: a residual that rises before it falls, as on an impulsive start at a
+    /// no-slip wall, is not credited with the rise), when both are positive and finite, else null.
     double orders_dropped() const;
   } residual;
 

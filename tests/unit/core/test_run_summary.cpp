@@ -94,6 +94,37 @@ TEST(RunSummary, UnknownAndNonFiniteNumbersAreNull) {
   EXPECT_TRUE(std::isnan(back.residual.final));
 }
 
+TEST(RunSummary, OrdersDroppedCountFromThePeakResidual) {
+  // A residual that rises two orders before it falls eight (an impulsive start at a no-slip
+  // wall): the drop is counted from the peak, 1e-1 -> 1e-9, not from the first value.
+  rmdo::RunSummary::Residual r;
+  EXPECT_TRUE(std::isnan(r.orders_dropped()));  // nothing recorded
+  for (const double v : {1.0e-3, 1.0e-2, 1.0e-1, 1.0e-4, 1.0e-9}) r.record(v);
+  EXPECT_EQ(r.initial, 1.0e-3);
+  EXPECT_EQ(r.maximum, 1.0e-1);
+  EXPECT_EQ(r.final, 1.0e-9);
+  EXPECT_NEAR(r.orders_dropped(), 8.0, 1e-12);  // log10 of 1e8, to round-off
+  // A monotone history: the peak is the first value, the old definition's number.
+  rmdo::RunSummary::Residual m;
+  for (const double v : {1.0e-1, 1.0e-5, 1.0e-9}) m.record(v);
+  EXPECT_NEAR(m.orders_dropped(), 8.0, 1e-12);
+  // A diverged last step: final is not finite, the drop unknown, the peak kept.
+  m.record(HUGE_VAL);
+  EXPECT_TRUE(std::isnan(m.orders_dropped()));
+  EXPECT_EQ(m.maximum, 1.0e-1);
+  // Written and read back; a summary without "maximum" (before session 7) counts from initial.
+  rmdo::RunSummary s = example();
+  s.residual = r;
+  auto j = nlohmann::json::parse(rmdo::to_json(s).dump());
+  EXPECT_EQ(j["residual"]["maximum"].get<double>(), 1.0e-1);
+  EXPECT_NEAR(j["residual"]["orders_dropped"].get<double>(), 8.0, 1e-12);
+  EXPECT_EQ(rmdo::summary_from_json(j).residual.maximum, 1.0e-1);
+  j["residual"].erase("maximum");
+  const auto old = rmdo::summary_from_json(j);
+  EXPECT_TRUE(std::isnan(old.residual.maximum));
+  EXPECT_NEAR(old.residual.orders_dropped(), 6.0, 1e-12);  // 1e-3 -> 1e-9
+}
+
 TEST(RunSummary, ReaderNamesTheBadField) {
   auto j = nlohmann::json::parse(rmdo::to_json(example()).dump());
   j["schema"] = "rotormdo.summary/0";
