@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <limits>
+#include <string>
 
 #include <Eigen/LU>
 
@@ -39,6 +41,109 @@ Eigen::Matrix3d trim_jacobian(const RotorDefinition& rotor, const Controls<doubl
     }
   }
   return j;
+}
+
+TrimDriverResult drive_trim(const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& residual,
+                            const std::function<Eigen::Matrix3d(const Eigen::Vector3d&)>& jacobian,
+                            const Eigen::Vector3d& start, const Eigen::Matrix3d& j0, const TrimDriverOptions& options) {
+  RMDO_CHECK(options.max_evaluations >= 1 && options.tolerance > 0.0 && options.max_step > 0.0 &&
+                 options.max_halvings >= 0 && options.max_refreshes >= 0 && options.stall_ratio > 0.0,
+             InputError,
+             "trim: max_evaluations >= 1, tolerance > 0, max_step > 0, max_halvings >= 0, max_refreshes >= 0 and "
+             "stall_ratio > 0 expected, got "
+                 << options.max_evaluations << ", " << options.tolerance << ", " << options.max_step << ", "
+                 << options.max_halvings << ", " << options.max_refreshes << ", " << options.stall_ratio);
+  TrimDriverResult out;
+  auto evaluate = [&](const Eigen::Vector3d& x) {
+    TrimDriverStep s;
+    s.controls = x;
+    s.residual = residual(x);
+    ++out.evaluations;
+    out.history.push_back(s);
+    return s.residual;
+  };
+  auto norm = [](const Eigen::Vector3d& r) {
+    return r.allFinite() ? r.norm() : std::numeric_limits<double>::infinity();
+  };
+  Eigen::Vector3d x = start;
+  Eigen::Vector3d r = evaluate(x);
+  out.history.back().accepted = true;
+  out.controls = x;
+  out.residual = r;
+  Eigen::Matrix3d j = j0;
+  int refreshes_left = options.max_refreshes;
+  if (!r.allFinite()) {
+    out.reason = "the periodic response at the start failed";
+    out.residual_max = std::numeric_limits<double>::infinity();
+    return out;
+  }
+  if (j.isZero(0.0) && r.lpNorm<Eigen::Infinity>() > options.tolerance) {
+    j = jacobian(x);
+    ++out.refreshes;
+  }
+  bool fresh = out.refreshes > 0;  // the Jacobian was computed at x
+  while (true) {
+    if (r.lpNorm<Eigen::Infinity>() <= options.tolerance) {
+      out.converged = true;
+      break;
+    }
+    if (out.evaluations >= options.max_evaluations) {
+      out.reason = "evaluation limit (" + std::to_string(options.max_evaluations) + " periodic responses)";
+      break;
+    }
+    Eigen::Vector3d s = Eigen::PartialPivLU<Eigen::Matrix3d>(j).solve(-r);
+    bool accepted = false;
+    Eigen::Vector3d xt = x, rt = r;
+    if (s.allFinite()) {
+      const double big = s.lpNorm<Eigen::Infinity>();
+      if (big > options.max_step) s *= options.max_step / big;
+      double t = 1.0;
+      for (int h = 0; h <= options.max_halvings && out.evaluations < options.max_evaluations; ++h, t *= 0.5) {
+        xt = x + t * s;
+        rt = evaluate(xt);
+        if (norm(rt) <= (1.0 - 1e-4 * t) * norm(r)) {
+          accepted = true;
+          out.history.back().accepted = true;
+          break;
+        }
+      }
+    }
+    if (!accepted) {
+      if (out.evaluations >= options.max_evaluations) {
+        out.reason = "evaluation limit (" + std::to_string(options.max_evaluations) + " periodic responses)";
+        break;
+      }
+      if (fresh || refreshes_left == 0) {
+        out.reason = !s.allFinite() ? "singular Jacobian (no trim within reach)"
+                     : fresh        ? "no decrease of the residual along the step of a fresh Jacobian (no trim within reach)"
+                                    : "no decrease of the residual and no Jacobian refresh left (likely no trim within reach)";
+        break;
+      }
+      j = jacobian(x);
+      ++out.refreshes;
+      --refreshes_left;
+      fresh = true;
+      continue;
+    }
+    const Eigen::Vector3d dx = xt - x;
+    if (options.broyden) j += ((rt - r) - j * dx) * dx.transpose() / dx.squaredNorm();
+    const bool stalled = norm(rt) > options.stall_ratio * norm(r);
+    x = xt;
+    r = rt;
+    out.controls = x;
+    out.residual = r;
+    fresh = false;
+    if (stalled && refreshes_left > 0 && r.lpNorm<Eigen::Infinity>() > options.tolerance &&
+        out.evaluations < options.max_evaluations) {
+      j = jacobian(x);
+      ++out.refreshes;
+      --refreshes_left;
+      fresh = true;
+    }
+  }
+  out.residual_max = out.residual.lpNorm<Eigen::Infinity>();
+  out.jacobian = j;
+  return out;
 }
 
 TrimResult trim_rotor(const RotorDefinition& rotor, const TrimTargets& targets, const Controls<double>& start,
