@@ -10,6 +10,7 @@
 #include <iostream>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -143,6 +144,7 @@ void run_loose(const CoupleArgs& args, ExitStatus& status) {
   hp.speed_of_sound = a_inf;
   hp.grid_unit_m = unit;
   hp.rigid_region = cc.rigid_region;
+  hp.deformation = cc.deformation;  // [motion] stiffness, deformation_tolerance
   const rc::CaGridMap& map = cc.map;
   fs::create_directories(dir);
   HistoryCsv flow_history(dir / "flow_history.csv",
@@ -152,6 +154,7 @@ void run_loose(const CoupleArgs& args, ExitStatus& status) {
   int flow_rows = 0;
   // Hover: the steady rotating-frame solve; forward flight: the time-accurate one (flow_steps.csv).
   std::unique_ptr<rc::CfdAirloads> cfd;
+  rc::HoverCfd* hover_cfd = nullptr;  // hover: its grid deformation per exchange (grid_history.csv)
   if (cc.hover())
     cfd = std::make_unique<rc::HoverCfd>(std::move(mesh), spec.blade, rows, map, ca, hp, [&](int k, const flow::IterationRecord& r) {
       flow_history.append({double(k), double(r.iteration), lg(r.residual_rms[0]), lg(r.residual_rms[1]),
@@ -160,6 +163,7 @@ void run_loose(const CoupleArgs& args, ExitStatus& status) {
     });
   else
     cfd = make_forward_cfd(cc, ca, dir);
+  if (cc.hover()) hover_cfd = static_cast<rc::HoverCfd*>(cfd.get());
 
   std::cout << "rotormdo couple: " << args.case_file << ": loose coupling, "
             << (cc.hover() ? std::string("hover") : "forward flight mu " + std::to_string(cc.advance_ratio)) << ", " << summary.grid.nodes
@@ -182,8 +186,22 @@ void run_loose(const CoupleArgs& args, ExitStatus& status) {
                        {"df_rms", 9, ".3g"},
                        {"Wall[s]", 8, ".1f"}});
   HistoryCsv history(dir / "history.csv", rc::coupling_history_columns(), 0.0);
+  // Hover: the elasticity solve and the cell quality of every exchange's grid ([motion] stiffness,
+  // deformation_tolerance, rigid_blade_region).
+  std::optional<HistoryCsv> grid_history;
+  if (hover_cfd != nullptr)
+    grid_history.emplace(dir / "grid_history.csv",
+                         std::vector<std::string>{"CoupIt", "Deform_iters", "Deform_rel_residual", "min_volume_ratio"}, 0.0);
   std::vector<rc::CouplingIteration> iterations;
   auto on_iteration = [&](const rc::CouplingIteration& it) {
+    if (hover_cfd != nullptr && it.iteration >= 1) {
+      const auto& d = hover_cfd->deformation_report();
+      grid_history->append({double(it.iteration), double(d.iterations), d.relative_residual(),
+                            hover_cfd->min_volume_ratio()});
+      std::cout << "exchange " << it.iteration << ": grid deformation " << d.iterations
+                << " elasticity iterations (relative residual " << d.relative_residual() << "), min volume ratio "
+                << hover_cfd->min_volume_ratio() << "\n";
+    }
     const double ct = it.iteration == 0 ? it.ca.ct : it.cfd.ct;
     const double cp = it.iteration == 0 ? it.ca.cp : it.cfd.cp;
     const double fm = it.iteration == 0 ? it.ca.fm : it.cfd.fm;
@@ -246,6 +264,7 @@ void run_loose(const CoupleArgs& args, ExitStatus& status) {
   }
   history.close();
   flow_history.close();
+  if (grid_history) grid_history->close();
 
   // --- outputs ---
   const auto& stations = rotor.aero.stations;
@@ -297,6 +316,10 @@ void run_loose(const CoupleArgs& args, ExitStatus& status) {
     summary.probes["tip_flap_over_R"] = tips.front()[0] / (radius * unit);
     summary.probes["tip_lag_over_R"] = tips.front()[1] / (radius * unit);
     summary.probes["tip_pitch_deg"] = tips.front()[2] * 180.0 / std::numbers::pi;
+  }
+  if (hover_cfd != nullptr) {  // the last exchange's grid deformation
+    summary.probes["deformation_iterations"] = hover_cfd->deformation_report().iterations;
+    summary.probes["min_volume_ratio"] = hover_cfd->min_volume_ratio();
   }
   summary.residual.final = res.last_cfd.residual_drop;
   summary.time_steps = 0;

@@ -83,7 +83,7 @@ void run_couple_tight(const TightCoupleRequest& req, ExitStatus& status) {
   cp.density = rho;
   cp.speed_of_sound = a_inf;
   cp.grid_unit_m = unit;
-  cp.deformation = fc.motion_spec.deformation;
+  cp.deformation = cc.deformation;  // [motion] stiffness, deformation_tolerance, for every [motion] type
   cp.rigid_region = cc.rigid_region;
   rc::RotorTightCfd cfd(driver, spec.blade, rows, sd::BeamModel(rotor.blade), map, cp);
   // The CA sub-steps the coupling step (at most 10 deg each, the CA case's own step): Newton of

@@ -61,6 +61,9 @@ CouplingCase read_coupling_case(const std::string& case_file, const std::vector<
   // refuses a negative distance naming the key.
   c.rigid_region.enabled = cfg.get<bool>("motion.rigid_blade_region");
   c.rigid_region.inner = cfg.get<double>("motion.rigid_blade_distance");
+  c.deformation.elasticity.stiffness =
+      grids::deformation::parse_stiffness_model(cfg.get<std::string>("motion.stiffness"));
+  c.deformation.gmres.relative_tolerance = cfg.get<double>("motion.deformation_tolerance");
   const auto spacing = cfg.get<std::string>("coupling.airstation_spacing") == "cosine"
                            ? grids::rotor::StripSpacing::cosine
                            : grids::rotor::StripSpacing::uniform;

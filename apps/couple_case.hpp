@@ -50,6 +50,9 @@ struct CouplingCase {
   /// [motion] rigid_blade_region, rigid_blade_distance: the rigid blade regions T_r of every
   /// RotorGridMotion the coupling builds (off by default: elasticity alone).
   grids::deformation::RigidBladeRegion rigid_region;
+  /// [motion] stiffness, deformation_tolerance: the elasticity of every RotorGridMotion the
+  /// coupling builds (HoverCfd, RotorTightCfd, ForwardCfd), read for every [motion] type.
+  grids::deformation::DeformationSolverParams deformation;
 
   bool hover() const { return advance_ratio == 0.0; }
 };

@@ -39,7 +39,7 @@ class LoggedForwardCfd final : public coupling::CfdAirloads {
     p.cfd.density = cc.density;
     p.cfd.speed_of_sound = cc.speed_of_sound;
     p.cfd.grid_unit_m = cc.unit;
-    p.cfd.deformation = cc.flow.motion_spec.deformation;
+    p.cfd.deformation = cc.deformation;  // [motion] stiffness, deformation_tolerance, for every [motion] type
     p.cfd.rigid_region = cc.rigid_region;
     cfd_ = std::make_unique<coupling::ForwardCfd>(cc.flow, cc.spec.blade, cc.rows, cc.map, ca, p,
                                                   [this](const coupling::ForwardStepRecord& r) { log(r); });

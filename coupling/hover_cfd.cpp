@@ -11,6 +11,7 @@
 #include "flow/gas.hpp"
 #include "flow/reconstruction.hpp"
 #include "flow/rotating_frame_solver.hpp"
+#include "grids/deformation/mesh_motion.hpp"
 
 namespace rmdo::coupling {
 
@@ -105,6 +106,12 @@ CfdLoads HoverCfd::solve(int iteration) {
              "coupling iteration " << iteration << ": the grid deformation did not converge (relative residual "
                                    << deformation_.relative_residual() << " after " << deformation_.iterations
                                    << " iterations)");
+  {  // the deformed cells against the reference grid's (the quality the stiffness and T_r regions set)
+    mesh_.coords = reference_coords_;
+    grids::deformation::DeformationResult quality;
+    grids::deformation::measure_quality(Communicator::serial(), mesh_, coords, mesh_.n_nodes(), quality);
+    min_volume_ratio_ = quality.min_volume_ratio;
+  }
   mesh_.coords = coords;
 
   // The steady rotating-frame solve on the deformed grid: Ω* = M_tip / R per unit t* = t a∞/L.

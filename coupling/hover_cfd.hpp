@@ -88,6 +88,8 @@ class HoverCfd final : public CfdAirloads {
   const std::vector<double>& held_limiter() const { return held_limiter_; }
   /// Elasticity iterations and whether it converged, of the last grid deformation.
   const grids::deformation::SolveReport& deformation_report() const { return deformation_; }
+  /// min over cells of V_deformed / V_reference of the last grid deformation (1 before a solve).
+  double min_volume_ratio() const { return min_volume_ratio_; }
 
  private:
   grids::Mesh mesh_;
@@ -108,6 +110,7 @@ class HoverCfd final : public CfdAirloads {
   int solves_ = 0;
   BladeAirloads last_;
   grids::deformation::SolveReport deformation_;
+  double min_volume_ratio_ = 1.0;
 };
 
 }  // namespace rmdo::coupling
