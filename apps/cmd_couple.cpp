@@ -212,6 +212,9 @@ void run_loose(const CoupleArgs& args, ExitStatus& status) {
                      sigma > 0.0 ? ct / sigma : 0.0, cp, fm, cmx, cmy, it.control_change_deg, it.thrust_change,
                      it.delta_rms, clock.seconds()}))
       std::cout << line << "\n";
+    if (!it.trim_converged)
+      std::cout << "iteration " << it.iteration << ": the CA TRIM did not converge: max |C - C*| " << it.trim_residual
+                << " after " << it.trim_iterations << " periodic responses (" << it.trim_stop_reason << ")\n";
     std::cout.flush();
     history.append(rc::coupling_history_row(it));
     iterations.push_back(it);
@@ -296,7 +299,13 @@ void run_loose(const CoupleArgs& args, ExitStatus& status) {
             << tips[p][2] * 180.0 / std::numbers::pi << "\n";
   write_file_atomic(dir / "tip_deflections.csv", tip_csv.str());
 
-  summary.status = res.converged ? RunStatus::converged : RunStatus::max_iterations;
+  // A CA trim that did not converge stops the loop: the run failed there (not the iteration limit).
+  const bool trim_failed = res.failed_trim_iteration >= 0;
+  summary.status = res.converged ? RunStatus::converged : trim_failed ? RunStatus::failed : RunStatus::max_iterations;
+  if (trim_failed) {
+    summary.probes["trim_failed_iteration"] = res.failed_trim_iteration;
+    summary.probes["trim_residual"] = res.last_trim.residual;
+  }
   summary.iterations = static_cast<std::int64_t>(res.history.size()) - 1;
   const auto& f = res.last_cfd.coefficients;
   summary.forces["CT"] = f.ct;
@@ -326,6 +335,10 @@ void run_loose(const CoupleArgs& args, ExitStatus& status) {
   summary.timing.wall_s = clock.seconds();
   summary.memory.peak_rss_mb = peak_rss_mb();
   write_summary(dir / "summary.json", summary);
+  if (trim_failed)
+    std::cout << "loose coupling NOT converged: the CA TRIM of iteration " << res.failed_trim_iteration
+              << " failed (max |C - C*| " << res.last_trim.residual << ", tolerance " << tp.tolerance << ": "
+              << res.last_trim.stop_reason << "); its best controls below\n";
   std::cout << (res.converged ? "loose coupling converged" : "loose coupling NOT converged") << " after "
             << summary.iterations << " CFD/CA exchanges: theta0 " << res.last_trim.controls[0] << " deg, CT " << f.ct
             << ", CP " << f.cp << ", FM " << f.fm << ", CMX " << f.cmx << ", CMY " << f.cmy << "\n";

@@ -72,12 +72,18 @@ LooseCouplingResult run_loose_coupling(CfdAirloads& cfd, CaTrimmer& ca, const Co
     it.delta_change = nan;
     it.cfd_residual_drop = nan;
     it.trim_iterations = trim.iterations;
+    it.trim_converged = trim.converged;
+    it.trim_residual = trim.residual;
+    it.trim_stop_reason = trim.stop_reason;
     it.wall_s = seconds();
     out.history.push_back(it);
     if (on_iteration) on_iteration(it);
   }
   out.last_trim = trim;
-  if (!trim.converged) return out;
+  if (!trim.converged) {
+    out.failed_trim_iteration = 0;
+    return out;
+  }
 
   AirloadTable previous_delta;
   double previous_ct = std::numeric_limits<double>::quiet_NaN();
@@ -102,6 +108,9 @@ LooseCouplingResult run_loose_coupling(CfdAirloads& cfd, CaTrimmer& ca, const Co
     it.cfd_residual_drop = loads.residual_drop;
     it.cfd_iterations = loads.iterations;
     it.trim_iterations = trim.iterations;
+    it.trim_converged = trim.converged;
+    it.trim_residual = trim.residual;
+    it.trim_stop_reason = trim.stop_reason;
     it.wall_s = seconds();
     out.history.push_back(it);
     if (on_iteration) on_iteration(it);
@@ -111,7 +120,10 @@ LooseCouplingResult run_loose_coupling(CfdAirloads& cfd, CaTrimmer& ca, const Co
     out.delta = std::move(delta);
     out.last_cfd = std::move(loads);
     out.last_trim = trim;
-    if (!trim.converged) return out;
+    if (!trim.converged) {
+      out.failed_trim_iteration = k;
+      return out;
+    }
     // Eq. C.19: the thrust test needs two CFD solves.
     if (k >= 2 && it.control_change_deg < params.control_tolerance_deg && it.thrust_change < params.thrust_tolerance) {
       out.converged = true;
@@ -124,7 +136,7 @@ LooseCouplingResult run_loose_coupling(CfdAirloads& cfd, CaTrimmer& ca, const Co
 std::vector<std::string> coupling_history_columns() {
   return {"CoupIt",  "theta0_deg", "theta1c_deg", "theta1s_deg", "CT",       "CP",          "FM",
           "CMX",     "CMY",        "CA_CT",       "CA_CMX",      "CA_CMY",   "dtheta_deg",  "dCT_rel",
-          "df_rms",  "ddf_rel",    "CFD_drop",    "CFD_iters",   "trim_iters", "Wall_s"};
+          "df_rms",  "ddf_rel",    "CFD_drop",    "CFD_iters",   "trim_iters", "trim_residual", "Wall_s"};
 }
 
 std::vector<double> coupling_history_row(const CouplingIteration& it) {
@@ -147,6 +159,7 @@ std::vector<double> coupling_history_row(const CouplingIteration& it) {
           it.cfd_residual_drop,
           static_cast<double>(it.cfd_iterations),
           static_cast<double>(it.trim_iterations),
+          it.trim_residual,
           it.wall_s};
 }
 

@@ -56,7 +56,10 @@ struct CaTrim {
   ControlsDeg controls{};
   RotorCoefficients coefficients;  ///< of the CA (lifting line + Δf)
   AirloadTable lifting_line;       ///< f_LL of the trimmed motion alone (without Δf)
-  int iterations = 0;              ///< trim iterations
+  int iterations = 0;              ///< trim iterations (periodic responses)
+  double residual = 0.0;           ///< max |C − C*| at the returned controls
+  int jacobians = 0;               ///< Jacobians computed in this trim
+  std::string stop_reason;         ///< why a trim that did not converge stopped ("" when converged)
 };
 
 /// The CA role: trims with its lifting line plus Δf (empty table: none), from the previous
@@ -103,6 +106,9 @@ struct CouplingIteration {
   double cfd_residual_drop = 0.0;
   int cfd_iterations = 0;
   int trim_iterations = 0;
+  bool trim_converged = true;       ///< the CA trim of this iteration met its tolerance
+  double trim_residual = 0.0;       ///< its max |C − C*|
+  std::string trim_stop_reason;     ///< why it stopped, when it did not converge
   double wall_s = 0.0;              ///< since the start of the coupling
 };
 
@@ -112,11 +118,13 @@ struct LooseCouplingResult {
   AirloadTable delta;               ///< the last Δf
   CfdLoads last_cfd;                ///< the last CFD solve
   CaTrim last_trim;
+  /// The coupling iteration whose CA trim did not converge (the run stops there), −1 when none.
+  int failed_trim_iteration = -1;
 };
 
 /// Runs the iterations of Eq. C.18 until Eq. C.19 holds or max_iterations CFD solves are
 /// spent. AnalysisError from either discipline passes through; a CA trim that does not
-/// converge ends the run with converged = false (the history says where).
+/// converge ends the run with converged = false (failed_trim_iteration and the history say where).
 /// `on_airloads(k, f_CFD^k, f_LL^{k−1})` sees the two tables of every exchange before the trim
 /// (Δf^k is their difference): airloads_iterations.csv, and the diagnosis of a Δf that the CA
 /// cannot take.

@@ -1,6 +1,7 @@
 #include "coupling/rotor_trimmer.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include <Eigen/LU>
@@ -29,9 +30,12 @@ RotorTrimmer::RotorTrimmer(structdyn::RotorDefinition rotor, RotorTrimmerParams 
   RMDO_CHECK(params_.n_psi >= 1 && rotor_.steps_per_rev % params_.n_psi == 0, InputError,
              "coupling: steps_per_rev (" << rotor_.steps_per_rev << ") must be a multiple of the airload azimuth samples ("
                                          << params_.n_psi << ")");
-  RMDO_CHECK(params_.max_iterations >= 1 && params_.tolerance > 0.0, InputError,
-             "coupling: the CA trim needs max_iterations >= 1 and tolerance > 0, got " << params_.max_iterations << ", "
-                                                                                     << params_.tolerance);
+  RMDO_CHECK(params_.max_iterations >= 1 && params_.tolerance > 0.0 && params_.max_step_deg > 0.0 &&
+                 params_.max_refreshes >= 0,
+             InputError,
+             "coupling: the CA trim needs max_iterations >= 1, tolerance > 0, max_step_deg > 0 and max_refreshes >= 0, got "
+                 << params_.max_iterations << ", " << params_.tolerance << ", " << params_.max_step_deg << ", "
+                 << params_.max_refreshes);
 }
 
 structdyn::PeriodicResult<double> RotorTrimmer::march(const structdyn::Controls<double>& c, bool record) {
@@ -74,33 +78,58 @@ CaTrim RotorTrimmer::trim(const AirloadTable& delta, const ControlsDeg& start) {
           for (int c = 0; c < 6; ++c) d.at(b, k, j)(c) = delta.at(j, k)[static_cast<std::size_t>(c)];
     rotor_.delta_airloads = std::move(d);
   }
-  structdyn::Controls<double> c{start[0] * deg, start[1] * deg, start[2] * deg};
-  if (!have_jacobian_) {
-    jacobian_ = structdyn::trim_jacobian(rotor_, c, params_.periodic, params_.complex_step);
+  auto controls_of = [](const Eigen::Vector3d& x) { return structdyn::Controls<double>{x(0), x(1), x(2)}; };
+  // The best point's periodic response, motion and f_LL (the last accepted one).
+  structdyn::PeriodicResult<double> best_pr;
+  std::vector<BladeMotionSample> best_motion;
+  AirloadTable best_ll;
+  double best = std::numeric_limits<double>::infinity();
+  auto residual = [&](const Eigen::Vector3d& x) -> Eigen::Vector3d {
+    structdyn::PeriodicResult<double> pr;
+    try {
+      pr = march(controls_of(x), true);
+    } catch (const AnalysisError&) {  // no periodic response there: the driver halves the step
+      return Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+    }
+    const Eigen::Vector3d r(pr.ct - params_.targets.ct, pr.cmx - params_.targets.cmx, pr.cmy - params_.targets.cmy);
+    if (r.allFinite() && r.norm() < best) {
+      best = r.norm();
+      best_pr = pr;
+      best_motion = motion_;
+      best_ll = lifting_line_;
+    }
+    return r;
+  };
+  auto jacobian = [&](const Eigen::Vector3d& x) -> Eigen::Matrix3d {
+    ++jacobians_;
+    return structdyn::trim_jacobian(rotor_, controls_of(x), params_.periodic, params_.complex_step);
+  };
+  structdyn::TrimDriverOptions o;
+  o.max_evaluations = params_.max_iterations;
+  o.tolerance = params_.tolerance;
+  o.max_step = params_.max_step_deg * deg;
+  o.max_refreshes = params_.max_refreshes;
+  const Eigen::Vector3d x0(start[0] * deg, start[1] * deg, start[2] * deg);
+  const auto res = structdyn::drive_trim(residual, jacobian, x0, have_jacobian_ ? jacobian_ : Eigen::Matrix3d::Zero(), o);
+  if (!res.jacobian.isZero(0.0)) {
+    jacobian_ = res.jacobian;
     have_jacobian_ = true;
   }
-  const Eigen::PartialPivLU<Eigen::Matrix3d> lu(jacobian_);
+  RMDO_CHECK(std::isfinite(best), AnalysisError,
+             "coupling: the CA trim has no periodic response at any of its " << res.evaluations << " controls (from "
+                                                                              << start[0] << ", " << start[1] << ", "
+                                                                              << start[2] << " deg)");
+  // The best point is the last accepted one: its motion and f_LL go to the CFD.
+  motion_ = std::move(best_motion);
+  lifting_line_ = best_ll;
   CaTrim out;
-  structdyn::PeriodicResult<double> pr;
-  for (int it = 1; it <= params_.max_iterations; ++it) {
-    pr = march(c, true);
-    out.iterations = it;
-    const Eigen::Vector3d r(pr.ct - params_.targets.ct, pr.cmx - params_.targets.cmx, pr.cmy - params_.targets.cmy);
-    if (r.lpNorm<Eigen::Infinity>() <= params_.tolerance) {
-      out.converged = true;
-      break;
-    }
-    if (it == params_.max_iterations) break;
-    const Eigen::Vector3d step = lu.solve(-r);
-    RMDO_CHECK(step.allFinite(), AnalysisError, "coupling: the CA trim Jacobian is singular (controls "
-                                                    << c.theta0 / deg << ", " << c.theta1c / deg << ", "
-                                                    << c.theta1s / deg << " deg)");
-    c.theta0 += step(0);
-    c.theta1c += step(1);
-    c.theta1s += step(2);
-  }
-  out.controls = {c.theta0 / deg, c.theta1c / deg, c.theta1s / deg};
-  out.coefficients = coefficients_of(pr.ct, pr.cq, pr.cmx, pr.cmy);
+  out.converged = res.converged;
+  out.iterations = res.evaluations;
+  out.residual = res.residual_max;
+  out.jacobians = res.refreshes;
+  out.stop_reason = res.converged ? "" : res.reason;
+  out.controls = {res.controls(0) / deg, res.controls(1) / deg, res.controls(2) / deg};
+  out.coefficients = coefficients_of(best_pr.ct, best_pr.cq, best_pr.cmx, best_pr.cmy);
   out.lifting_line = lifting_line_;
   return out;
 }

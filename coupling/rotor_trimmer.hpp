@@ -3,12 +3,15 @@
 /// trim with the lifting line plus delta airloads Δf (structdyn/aero/external_airloads.hpp),
 /// the trimmed blade states the CFD reads, and the lifting-line loads f_LL of that motion.
 ///
-/// The trim is Newton's method on (C_T, C_mx, C_my) with the Jacobian of the CA alone,
-/// computed once by complex step of the periodic response (structdyn::trim_jacobian, Eq. S.40)
-/// at the first trim and kept (docs/theory.md, Eq. C.21): Δf is held fixed in the CA's
-/// Jacobian anyway (it is data, not a function of the controls), and it changes little from
-/// one coupling iteration to the next, so a fresh Jacobian per iteration would triple the CA
-/// cost for nothing. Each Newton step is one real periodic response.
+/// The trim is structdyn::drive_trim on (C_T, C_mx, C_my): quasi-Newton steps on the Jacobian
+/// of the complex-step periodic response (structdyn::trim_jacobian, Eq. S.40), computed at the
+/// first trim and carried from trim to trim with Broyden updates (docs/theory.md, Eq. C.21),
+/// each step capped (2°) and halved until the residual falls; a fresh complex-step Jacobian
+/// where a step gives no decrease or stalls. Kept frozen (the earlier trim), the CA-alone
+/// Jacobian of iteration 0 walked θ₀ to 61° under the forward C8534 exchange-2 Δf. Each
+/// residual evaluation is one real periodic response; a march that fails counts as no
+/// decrease. A trim that does not converge returns its best point (controls, motion, f_LL)
+/// and says why (CaTrim::stop_reason).
 #include <vector>
 
 #include "coupling/loose_coupling.hpp"
@@ -20,8 +23,10 @@ namespace rmdo::coupling {
 struct RotorTrimmerParams {
   structdyn::TrimTargets targets;
   structdyn::PeriodicOptions periodic;
-  int max_iterations = 8;         ///< Newton steps per trim
+  int max_iterations = 8;         ///< periodic responses (residual evaluations) per trim
   double tolerance = 1e-6;        ///< on max |C − C*| (absolute, coefficient units)
+  double max_step_deg = 2.0;      ///< cap on max |Δθ| of one trim step [deg]
+  int max_refreshes = 2;          ///< fresh complex-step Jacobians per trim (beyond the first trim's)
   double complex_step = 1e-30;
   /// Azimuth samples of the tables exchanged with the CFD (1 in hover: the loads are steady in
   /// the rotating frame). steps_per_rev must be a multiple.
@@ -51,6 +56,8 @@ class RotorTrimmer final : public CaTrimmer {
   const structdyn::RotorDefinition& rotor() const { return rotor_; }
   /// The Jacobian in use (rows C_T, C_mx, C_my; columns θ₀, θ₁c, θ₁s in rad).
   const Eigen::Matrix3d& jacobian() const { return jacobian_; }
+  /// Complex-step Jacobians computed over all trims so far.
+  int jacobian_evaluations() const { return jacobians_; }
   /// Tip displacement of blade 0 in F_b at every sample (flap z, lag y, elastic+control
   /// pitch about the blade axis from the tip rotation) [m, m, rad].
   std::vector<std::array<double, 3>> tip_deflections() const;
@@ -65,6 +72,7 @@ class RotorTrimmer final : public CaTrimmer {
   bool have_jacobian_ = false;
   std::vector<BladeMotionSample> motion_;
   AirloadTable lifting_line_;
+  int jacobians_ = 0;  ///< complex-step Jacobians computed so far
 };
 
 /// C_P and FM of revolution averages (FM = C_T^{3/2}/(√2 C_P), 0 when C_P ≤ 0).

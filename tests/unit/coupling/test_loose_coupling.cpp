@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 
 #include "core/errors.hpp"
@@ -59,10 +60,17 @@ class LinearCa : public rc::CaTrimmer {
     t.lifting_line = LinearRotor::table(r_.a * th + r_.b);
     t.iterations = 1;
     ++trims;
+    if (trims == fail_at) {  // a trim that stops short of its target (forward C8534, exchange 2)
+      t.converged = false;
+      t.residual = 4.0e-3;
+      t.iterations = 7;
+      t.stop_reason = "no trim within reach";
+    }
     return t;
   }
   Eigen::Vector3d theta_ = Eigen::Vector3d::Zero();
   int trims = 0;
+  int fail_at = -1;  ///< the trim (1 = the CA alone) that does not converge
 
  private:
   LinearRotor r_;
@@ -124,6 +132,34 @@ TEST(LooseCoupling, DeltaAirloadsConvergeToTheTrimOfTheCfdLoads) {
   for (std::size_t k = 3; k < res.history.size(); ++k)
     EXPECT_LT(res.history[k].control_change_deg, 0.5 * res.history[k - 1].control_change_deg);
   EXPECT_EQ(rc::coupling_history_row(last).size(), rc::coupling_history_columns().size());
+  EXPECT_EQ(res.failed_trim_iteration, -1);
+  for (const auto& it : res.history) EXPECT_TRUE(it.trim_converged);
+}
+
+TEST(LooseCoupling, ATrimThatFailsStopsTheLoopAndSaysWhere) {
+  const auto r = LinearRotor::make();
+  for (const int fail_at : {1, 3}) {  // the CA alone; the trim of coupling iteration 2
+    LinearCa ca(r);
+    ca.fail_at = fail_at;
+    LinearCfd cfd(r, ca);
+    rc::LooseCouplingParams p;
+    p.max_iterations = 10;
+    const auto res = rc::run_loose_coupling(cfd, ca, {0.0, 0.0, 0.0}, p);
+    EXPECT_FALSE(res.converged);
+    EXPECT_EQ(res.failed_trim_iteration, fail_at - 1);
+    EXPECT_EQ(cfd.solves, fail_at - 1);  // no CFD solve after the failed trim
+    ASSERT_EQ(res.history.size(), static_cast<std::size_t>(fail_at));
+    const auto& last = res.history.back();
+    EXPECT_FALSE(last.trim_converged);
+    EXPECT_EQ(last.trim_residual, 4.0e-3);
+    EXPECT_EQ(last.trim_stop_reason, "no trim within reach");
+    EXPECT_EQ(res.last_trim.stop_reason, "no trim within reach");
+    const auto cols = rc::coupling_history_columns();
+    const auto row = rc::coupling_history_row(last);
+    const auto at = std::find(cols.begin(), cols.end(), "trim_residual");
+    ASSERT_NE(at, cols.end());
+    EXPECT_EQ(row[static_cast<std::size_t>(at - cols.begin())], 4.0e-3);
+  }
 }
 
 TEST(LooseCoupling, StopsAtTheIterationLimitAndChecksItsInput) {
