@@ -74,6 +74,15 @@ void declare_turbulence_keys(ConfigSchema& schema) {
   s.integer("convection_order", 1, "SA convection: 1 first-order upwind (FUN3D's default), 2 second order").range(1, 2);
   s.real("cfl_ratio", 1.0, "SA pseudo-time CFL over the mean-flow CFL").greater_than(0.0).max(1e3);
   s.integer("sweeps", 4, "Point-implicit Gauss-Seidel sweeps of each SA update").range(1, 1000);
+  s.real("cfl_max", 0.0,
+         "Cap on the SA pseudo-time CFL (0: none); the Newton-Krylov phase's SER CFL otherwise reaches SA")
+      .min(0.0)
+      .max(1e8);
+  s.real("max_update", 0.0,
+         "Local SA under-relaxation (0: none): each update changes nu_tilde by at most this fraction of "
+         "max(|nu_tilde|, the free-stream value); the converged state does not depend on it")
+      .min(0.0)
+      .max(1e3);
 }
 
 void declare_solver_keys(ConfigSchema& schema) {

@@ -219,6 +219,8 @@ FlowCase load_flow_case(const Config& cfg) {
     c.turbulence = sa;
     c.turbulence_solver.cfl_ratio = cfg.get<double>("turbulence.cfl_ratio");
     c.turbulence_solver.sweeps = static_cast<int>(cfg.get<std::int64_t>("turbulence.sweeps"));
+    c.turbulence_solver.cfl_max = cfg.get<double>("turbulence.cfl_max");
+    c.turbulence_solver.max_update = cfg.get<double>("turbulence.max_update");
   }
   c.boundaries = read_boundary_specs(cfg);
 

@@ -73,7 +73,9 @@ SaIterationRecord SaSolver::iterate(std::span<const double> q, double cfl) {
     const double mag = std::sqrt(dot3(b.area, b.area));
     lambda[b.node] += std::abs(dot3(w[b.node].u, b.area)) + sound_speed(w[b.node], mean_.gas) * mag;
   }
-  const double cfl_t = sp_.cfl_ratio * cfl;
+  double cfl_t = sp_.cfl_ratio * cfl;
+  if (sp_.cfl_max > 0.0) cfl_t = std::min(cfl_t, sp_.cfl_max);
+  rec.cfl = cfl_t;
   for (Index i = 0; i < g_.n_owned; ++i) {
     if (ws_.wall[static_cast<std::size_t>(i)]) {
       diag_[i] = 1.0;
@@ -108,6 +110,13 @@ SaIterationRecord SaSolver::iterate(std::span<const double> q, double cfl) {
   }
   Index bad = -1;
   for (Index i = 0; i < g_.n_owned; ++i) {
+    if (sp_.max_update > 0.0) {
+      const double limit = sp_.max_update * std::max(std::abs(nt_[i]), sa_.freestream_nu_tilde);
+      if (std::abs(dnt_[i]) > limit) {
+        dnt_[i] *= limit / std::abs(dnt_[i]);
+        ++rec.n_limited;
+      }
+    }
     nt_[i] += dnt_[i];
     if (!sa_.negative && nt_[i] < 0.0) {
       nt_[i] = 0.0;
@@ -116,6 +125,7 @@ SaIterationRecord SaSolver::iterate(std::span<const double> q, double cfl) {
     if (bad < 0 && !std::isfinite(nt_[i])) bad = i;
   }
   rec.n_clipped = comm_.all_reduce_sum(rec.n_clipped);
+  rec.n_limited = comm_.all_reduce_sum(rec.n_limited);
   std::ostringstream msg;
   if (bad >= 0) {
     const Index gid = par_.mesh ? par_.mesh->local_to_global[static_cast<std::size_t>(bad)] : bad;

@@ -19,6 +19,14 @@ namespace rmdo::flow {
 struct SaSolverParams {
   int sweeps = 4;           ///< colour passes per update (alternating direction)
   double cfl_ratio = 1.0;   ///< turbulence CFL = cfl_ratio × the mean-flow CFL
+  /// Cap on the turbulence CFL (0: none): the Newton–Krylov phase grows the mean flow's CFL by
+  /// SER to 10⁶+, where the loosely coupled SA update's frozen-gradient, first-order Jacobian
+  /// is no longer a contraction; capped, ν̃ keeps relaxing in pseudo-time.
+  double cfl_max = 0.0;
+  /// Local under-relaxation (0: none): Δν̃_i is scaled down to at most max_update ·
+  /// max(|ν̃_i|, ν̃∞) at each node (as SU2's SA solver limits its update to a fraction of ν̃).
+  /// At a converged state Δν̃ = 0, so the fixed point does not depend on it.
+  double max_update = 0.0;
 };
 
 /// Residual norms of one SA update (before the update), over the owned nodes of all ranks.
@@ -26,6 +34,8 @@ struct SaIterationRecord {
   double residual_rms = 0.0;
   double residual_l2 = 0.0;
   std::int64_t n_clipped = 0;  ///< nodes where standard SA clipped ν̃ to 0
+  std::int64_t n_limited = 0;  ///< nodes whose update SaSolverParams::max_update scaled down
+  double cfl = 0.0;            ///< the turbulence CFL used
 };
 
 class SaSolver {

@@ -85,6 +85,51 @@ TEST(SaSolver, ConvergesOnFrozenShearFlowTetra) { converge(grids::BoxElements::t
 TEST(SaSolver, ConvergesOnFrozenShearFlowMixedSaNeg) { converge(grids::BoxElements::mixed, true, 1); }
 TEST(SaSolver, ConvergesOnFrozenShearFlowPrismSecondOrder) { converge(grids::BoxElements::prism, false, 2); }
 
+// SaSolverParams::cfl_max caps the turbulence CFL; max_update bounds every node's Δν̃ by a
+// fraction of max(|ν̃|, ν̃∞). Neither changes the fixed point: both runs converge to the state
+// of the unrelaxed one (to 1e-10 relative, round-off of 12-order-converged states).
+TEST(SaSolver, CflCapAndUnderRelaxationKeepTheFixedPoint) {
+  const auto c = shear_case(grids::BoxElements::hexa);
+  SaParams sa;
+  sa.viscous_scale = 0.3 / 2.0e4;
+  const Communicator comm = Communicator::serial();  // the solver keeps a reference: outlives it
+  const auto run = [&](SaSolverParams sp, int updates, std::vector<SaIterationRecord>& recs) {
+    SaSolver solver(c.geom, c.mean, sa, sp, grids::compute_wall_distance(c.mesh), comm);
+    solver.initialise_freestream();
+    for (int it = 0; it < updates; ++it) {
+      const std::vector<double> before = solver.nu_tilde();
+      recs.push_back(solver.iterate(c.q, 1e6));
+      if (sp.max_update > 0.0)
+        for (std::size_t i = 0; i < before.size(); ++i) {
+          const double limit = sp.max_update * std::max(std::abs(before[i]), sa.freestream_nu_tilde);
+          EXPECT_LE(std::abs(solver.nu_tilde()[i] - before[i]), limit * (1.0 + 1e-12)) << "node " << i;
+        }
+      if (recs.back().residual_l2 < 1e-12 * recs.front().residual_l2) break;
+    }
+    return solver.nu_tilde();
+  };
+  std::vector<SaIterationRecord> plain_recs, relaxed_recs;
+  SaSolverParams plain;
+  plain.cfl_max = 1e3;
+  const auto reference = run(plain, 400, plain_recs);
+  EXPECT_EQ(plain_recs.front().cfl, 1e3);  // 1e6 asked, capped
+  EXPECT_EQ(plain_recs.front().n_limited, 0);
+  ASSERT_LT(plain_recs.back().residual_l2, 1e-12 * plain_recs.front().residual_l2);
+  SaSolverParams relaxed = plain;
+  relaxed.max_update = 0.05;
+  const auto limited = run(relaxed, 800, relaxed_recs);
+  EXPECT_GT(relaxed_recs.front().n_limited, 0);  // the first updates are limited ...
+  EXPECT_EQ(relaxed_recs.back().n_limited, 0);   // ... the converging ones no longer
+  ASSERT_LT(relaxed_recs.back().residual_l2, 1e-12 * relaxed_recs.front().residual_l2);
+  EXPECT_GT(relaxed_recs.size(), plain_recs.size());  // relaxed: more, smaller updates
+  double worst = 0.0, scale = 0.0;
+  for (std::size_t i = 0; i < reference.size(); ++i) {
+    worst = std::max(worst, std::abs(limited[i] - reference[i]));
+    scale = std::max(scale, std::abs(reference[i]));
+  }
+  EXPECT_LT(worst, 1e-10 * scale);
+}
+
 TEST(SaSolver, RejectsWrongWallDistanceSize) {
   const auto c = shear_case(grids::BoxElements::hexa);
   EXPECT_THROW(SaSolver(c.geom, c.mean, SaParams{}, SaSolverParams{}, std::vector<double>(3, 1.0),
