@@ -13,6 +13,11 @@ void declare_grid_keys(ConfigSchema& schema) {
             "A 2-D grid (.su2/.cgns, read as one prism layer) is solved on its 2-D points: the median dual of the "
             "2-D cells times the layer thickness, no spanwise edges, half the nodes; same solution, forces per "
             "layer thickness. Steady inviscid `rotormdo flow` on one rank only (docs/user-guide.md)");
+  s.choice("renumber", "none", {"none", "rcm"},
+           "Node numbering of the solve: `none` keeps the file's, `rcm` renumbers the nodes in reverse Cuthill-McKee "
+           "order after reading (cache locality and a stronger ILU(0) on scattered numberings such as Gmsh's); "
+           "same converged solution, outputs written on the renumbered grid; a restart must come from a run with "
+           "the same setting");
 }
 
 void declare_freestream_keys(ConfigSchema& schema) {

@@ -7,6 +7,7 @@
 
 #include "core/errors.hpp"
 #include "flow/flow_outputs.hpp"
+#include "grids/reorder.hpp"
 
 namespace rmdo::flow {
 
@@ -274,6 +275,7 @@ FlowCase load_flow_case(const Config& cfg) {
                                     "rans-sa or rans-sa-neg, [time] steps = 0)");
   }
   c.two_dimensional = cfg.get<bool>("grid.two_dimensional");
+  c.renumber_rcm = cfg.get<std::string>("grid.renumber") == "rcm";
   if (c.two_dimensional) {  // what the 2-D mode does not cover yet (flow/two_dimensional.hpp)
     const char* missing = c.residual.viscous.enabled ? "viscous and RANS equations (set [equations] type = 'euler')"
                           : c.time_steps > 0         ? "unsteady runs ([time] steps > 0)"
@@ -291,6 +293,7 @@ grids::Mesh read_flow_grid(const FlowCase& c) {
   if (c.grid_scale != 1.0)
     for (auto& x : mesh.coords)
       for (auto& v : x) v *= c.grid_scale;
+  if (c.renumber_rcm) grids::reorder_rcm(mesh);  // [grid] renumber = "rcm"
   apply_boundary_codes(mesh, c.boundaries);
   return mesh;
 }

@@ -30,6 +30,9 @@ struct FlowCase {
   double grid_scale = 1.0;             ///< applied to the coordinates after reading
   /// [grid] two_dimensional: solve a one-layer extrusion on its 2-D points (flow/two_dimensional.hpp).
   bool two_dimensional = false;
+  /// [grid] renumber = "rcm": read_flow_grid renumbers the nodes in reverse Cuthill–McKee order
+  /// (grids/reorder.hpp) before anything is built on them.
+  bool renumber_rcm = false;
   ResidualParams residual;
   SolverParams solver;
   ForceParams forces;

@@ -32,7 +32,7 @@ TEST(ConfigValidation, UnknownKeyWithoutNearMatchListsValidKeys) {
   EXPECT_EQ(error_of(minimal + "[grid]\n"),
             "case.toml:5: TOML syntax error: table (\"grid\") already exists.");
   EXPECT_EQ(error_of("[grid]\nfile = \"a\"\nzzzzzzzz = 1\n[freestream]\nmach = 0.5\n"),
-            "case.toml:3: [grid] unknown key 'zzzzzzzz' (valid keys: file, format, scale, two_dimensional)");
+            "case.toml:3: [grid] unknown key 'zzzzzzzz' (valid keys: file, format, scale, two_dimensional, renumber)");
 }
 
 TEST(ConfigValidation, KeyInTheWrongSectionNamesItsSection) {
