@@ -7,8 +7,8 @@
 // "adjoint" object) and prints progress. Under mpirun the grid is partitioned as `rotormdo
 // flow` partitions it and the Euler primal, the Newton polish, the adjoint and the shape
 // gradients (grid sensitivities, the elasticity transpose) run distributed
-// (flow/adjoint/README.md); laminar runs too (alpha and mach); RANS-SA runs and viscous shape
-// gradients need one rank.
+// (flow/adjoint/README.md); laminar and RANS-SA run too (alpha and mach; the wall distance to
+// the whole grid's walls, as `rotormdo flow` computes it); viscous shape gradients need one rank.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -123,16 +123,11 @@ std::vector<adj::OutputFunction> read_functions(const Config& cfg) {
 
 /// InputError, naming the case file and key, for what the adjoint does not linearise.
 void check_case_supported(const Config& cfg, const flow::FlowCase& c, const Communicator& comm) {
-  RMDO_CHECK(!c.turbulence.has_value() || comm.size() == 1, InputError,
-             cfg.source_name() << " (" << cfg.where("equations.type") << "): [equations] type = '"
-                               << cfg.get<std::string>("equations.type") << "' with " << comm.size()
-                               << " ranks: the RANS-SA adjoint runs on one rank (Euler and laminar run under "
-                                  "mpirun); run without mpirun");
   RMDO_CHECK(!c.residual.viscous.enabled || comm.size() == 1 || cfg.get<std::string>("shape.type") == "none", InputError,
              cfg.source_name() << " (" << cfg.where("shape.type") << "): [shape] on a viscous case with "
                                << comm.size()
                                << " ranks: the viscous shape gradients run on one rank (the Euler ones and the "
-                                  "laminar alpha/mach gradients run under mpirun); run without mpirun");
+                                  "laminar and RANS-SA alpha/mach gradients run under mpirun); run without mpirun");
   RMDO_CHECK(!c.two_dimensional, InputError,
              cfg.where("grid.two_dimensional") << ": rotormdo adjoint runs on the extruded grid only (the 2-D mode "
                                                   "has the same solution): set [grid] two_dimensional = false");
@@ -167,7 +162,7 @@ void run_adjoint(const AdjointArgs& args, ExitStatus& status) {
     return;
   }
   const auto functions = read_functions(cfg);
-  const bool viscous = c.residual.viscous.enabled;  // laminar: partitioned too; RANS-SA: one rank
+  const bool viscous = c.residual.viscous.enabled;  // laminar and RANS-SA: partitioned too
   const bool rans = c.turbulence.has_value();
   const auto shape_spec = grids::shape::read_shape_spec(cfg);
 
@@ -227,8 +222,9 @@ void run_adjoint(const AdjointArgs& args, ExitStatus& status) {
   flow::SteadySolver solver(geometry, c.residual, c.solver, c.forces, comm, parallel);
   solver.initialise_freestream();
   std::optional<flow::SaSolver> sa;
-  if (rans) {  // one rank (check_case_supported): the local grid is the grid
-    sa.emplace(geometry, c.residual, *c.turbulence, c.turbulence_solver, grids::compute_wall_distance(mesh), comm);
+  if (rans) {  // the distance of every local node to the whole grid's walls, as `rotormdo flow`
+    sa.emplace(geometry, c.residual, *c.turbulence, c.turbulence_solver, grids::compute_wall_distance(comm, grid.dm),
+               comm, parallel);
     sa->initialise_freestream();
     solver.attach_turbulence(*sa);
   }
@@ -262,6 +258,7 @@ void run_adjoint(const AdjointArgs& args, ExitStatus& status) {
     turb = std::make_unique<adj::TurbulenceState>();
     turb->sa = sa->params();
     turb->nu_tilde = sa->nu_tilde();
+    grids::halo_exchange(comm, grid.dm, turb->nu_tilde, 1);  // the linearisations read the ghosts' too
     turb->wall_distance = sa->wall_distance();
   }
   adj::NewtonPolishResult polish;

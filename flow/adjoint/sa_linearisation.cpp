@@ -7,15 +7,18 @@
 #include "flow/adjoint/gradient_transpose.hpp"
 #include "flow/turbulence/sa_model.hpp"
 #include "flow/turbulence/sa_residual_impl.hpp"
+#include "grids/halo.hpp"
 
 namespace rmdo::flow::adjoint {
 
 SaLinearisation::SaLinearisation(const FlowGeometry& geometry, const ResidualParams& mean, const SaParams& sa_in,
                                  std::span<const double> q, std::span<const double> nt,
-                                 std::span<const double> dist)
-    : g_(geometry) {
-  RMDO_CHECK(g_.n_owned == g_.n_nodes, InputError,
-             "the SA linearisation runs on one rank (grid has " << g_.n_nodes - g_.n_owned << " ghost nodes)");
+                                 std::span<const double> dist, ParallelContext parallel)
+    : g_(geometry), par_(parallel) {
+  RMDO_CHECK(g_.n_owned == g_.n_nodes || (par_.comm != nullptr && par_.mesh != nullptr), InputError,
+             "the SA linearisation of a partitioned grid (" << g_.n_nodes - g_.n_owned
+                                                             << " ghost nodes) needs its ParallelContext");
+  if (par_.comm != nullptr && par_.comm->size() == 1) par_ = {};
   const Index n = g_.n_nodes;
   const auto un = static_cast<std::size_t>(n);
   RMDO_CHECK(q.size() >= 5 * un && nt.size() >= un && dist.size() >= un, InputError,
@@ -25,7 +28,7 @@ SaLinearisation::SaLinearisation(const FlowGeometry& geometry, const ResidualPar
   method_ = viscous_gradient_method(mean);
   SaWorkspace<double> ws;
   residual_.assign(un, 0.0);
-  compute_sa_residual<double>(g_, mean, sa, q, nt, dist, residual_, ws);
+  compute_sa_residual<double>(g_, mean, sa, q, nt, dist, residual_, ws, par_);  // ∇ν̃ exchanged
   compute_eddy_viscosity<double>(mean.gas, sa, q.first(5 * un), nt.first(un), mu_t_);
   wall_ = ws.wall;
 
@@ -83,7 +86,7 @@ SaLinearisation::SaLinearisation(const FlowGeometry& geometry, const ResidualPar
   }
   using DS = Dual<n_src>;
   source_.assign(un, {});
-  for (Index i = 0; i < n; ++i) {
+  for (Index i = 0; i < g_.n_owned; ++i) {  // the vorticity is the owned nodes' (ghost rows zero)
     if (wall_[static_cast<std::size_t>(i)]) continue;
     std::array<std::array<DS, 3>, 3> gu;
     for (int a = 0; a < 3; ++a)
@@ -137,6 +140,7 @@ void SaLinearisation::apply(std::span<const double> dq, std::span<const double> 
   std::vector<double> dgrad(15 * un), dgnt(3 * un);
   compute_gradients<double>(g_, method_, dw, dgrad);
   compute_scalar_gradient<double>(g_, method_, dnt, dgnt);
+  if (par_.comm != nullptr) grids::halo_exchange(*par_.comm, *par_.mesh, dgnt, 3);  // as the residual's ∇ν̃
   std::fill(out.begin(), out.begin() + n, 0.0);
   for (const Index e : g_.active_edges) {
     const Index i = g_.edges.nodes[e][0], j = g_.edges.nodes[e][1];
@@ -157,7 +161,7 @@ void SaLinearisation::apply(std::span<const double> dq, std::span<const double> 
     const auto& o = open_[b];
     out[i] += o[0] * dw[i].u[0] + o[1] * dw[i].u[1] + o[2] * dw[i].u[2] + o[3] * dnt[i];
   }
-  for (Index i = 0; i < n; ++i) {
+  for (Index i = 0; i < g_.n_owned; ++i) {
     if (wall_[static_cast<std::size_t>(i)]) {
       out[i] = dnt[i];
       continue;
@@ -167,14 +171,15 @@ void SaLinearisation::apply(std::span<const double> dq, std::span<const double> 
     for (int k = 0; k < 9; ++k) acc += s[2 + k] * dgrad[15 * i + 3 + k];  // ∂u_a/∂x_d at 3(1+a)+d
     out[i] += acc;
   }
+  std::fill(out.begin() + g_.n_owned, out.begin() + n, 0.0);  // a ghost's row is its owner's
 }
 
 void SaLinearisation::apply_transpose(std::span<const double> psi, std::span<const double> mutbar,
                                       std::span<double> qbar, std::span<double> ntbar) const {
   const Index n = g_.n_nodes;
   const auto un = static_cast<std::size_t>(n);
-  std::vector<double> pt(un);  // ψ̃: zero on the strong wall rows
-  for (std::size_t i = 0; i < un; ++i) pt[i] = wall_[i] ? 0.0 : psi[i];
+  std::vector<double> pt(un, 0.0);  // ψ̃: the owned rows, zero on the strong wall rows
+  for (std::size_t i = 0; i < static_cast<std::size_t>(g_.n_owned); ++i) pt[i] = wall_[i] ? 0.0 : psi[i];
   std::vector<double> wbar(5 * un, 0.0), nubar(un, 0.0), gbar(15 * un, 0.0), gntbar(3 * un, 0.0);
   std::fill(ntbar.begin(), ntbar.begin() + n, 0.0);
   for (const Index e : g_.active_edges) {
@@ -199,7 +204,7 @@ void SaLinearisation::apply_transpose(std::span<const double> psi, std::span<con
     for (int d = 0; d < 3; ++d) wbar[5 * i + 1 + d] += o[d] * pt[i];
     ntbar[i] += o[3] * pt[i];
   }
-  for (Index i = 0; i < n; ++i) {
+  for (Index i = 0; i < g_.n_owned; ++i) {
     if (wall_[static_cast<std::size_t>(i)]) {
       ntbar[i] += psi[i];
       continue;
@@ -208,6 +213,10 @@ void SaLinearisation::apply_transpose(std::span<const double> psi, std::span<con
     ntbar[i] += s[0] * pt[i];
     nubar[i] += s[1] * pt[i];
     for (int k = 0; k < 9; ++k) gbar[15 * i + 3 + k] += s[2 + k] * pt[i];
+  }
+  if (par_.comm != nullptr) {  // transpose of ∇δν̃'s exchange: the ghosts' adjoint onto their owners
+    grids::halo_accumulate(*par_.comm, *par_.mesh, gntbar, 3);
+    std::fill(gntbar.begin() + 3 * static_cast<std::ptrdiff_t>(g_.n_owned), gntbar.end(), 0.0);
   }
   scalar_gradient_transpose(g_, method_, gntbar, ntbar);
   gradient_transpose(g_, method_, gbar, wbar);
@@ -236,11 +245,13 @@ ResidualWorkspace<double> RansLinearisation::workspace(const ResidualParams& par
 }
 
 RansLinearisation::RansLinearisation(const FlowGeometry& geometry, const ResidualParams& params,
-                                     std::span<const double> q, const TurbulenceState& t, bool store)
+                                     std::span<const double> q, const TurbulenceState& t, bool store,
+                                     ParallelContext parallel)
     : g_(geometry),
+      par_(parallel.comm != nullptr && parallel.comm->size() > 1 ? parallel : ParallelContext{}),
       ws_(workspace(params, q, t)),
-      mean_(geometry, params, q, ws_, store),
-      sa_(geometry, params, t.sa, q, t.nu_tilde, t.wall_distance) {
+      mean_(geometry, params, q, ws_, store, par_),
+      sa_(geometry, params, t.sa, q, t.nu_tilde, t.wall_distance, par_) {
   const auto n = static_cast<std::size_t>(g_.n_nodes);
   RMDO_CHECK(t.nu_tilde.size() == n, InputError,
              "RANS linearisation: nu_tilde has " << t.nu_tilde.size() << " values for " << n << " nodes");
@@ -250,8 +261,29 @@ RansLinearisation::RansLinearisation(const FlowGeometry& geometry, const Residua
   ws_ = ResidualWorkspace<double>{};  // only the linearisation needed it
 }
 
-void RansLinearisation::apply(std::span<const double> v, std::span<double> out) const {
+void RansLinearisation::exchange(std::span<double> x) const {
   const auto n = static_cast<std::size_t>(g_.n_nodes);
+  grids::halo_exchange(*par_.comm, *par_.mesh, x.first(5 * n), 5);
+  grids::halo_exchange(*par_.comm, *par_.mesh, x.subspan(5 * n, n), 1);
+}
+
+void RansLinearisation::accumulate(std::span<double> x) const {
+  const auto n = static_cast<std::size_t>(g_.n_nodes);
+  const auto no = static_cast<std::size_t>(g_.n_owned);
+  grids::halo_accumulate(*par_.comm, *par_.mesh, x.first(5 * n), 5);
+  grids::halo_accumulate(*par_.comm, *par_.mesh, x.subspan(5 * n, n), 1);
+  std::fill(x.begin() + static_cast<std::ptrdiff_t>(5 * no), x.begin() + static_cast<std::ptrdiff_t>(5 * n), 0.0);
+  std::fill(x.begin() + static_cast<std::ptrdiff_t>(5 * n + no), x.begin() + static_cast<std::ptrdiff_t>(6 * n), 0.0);
+}
+
+void RansLinearisation::apply(std::span<const double> v_in, std::span<double> out) const {
+  const auto n = static_cast<std::size_t>(g_.n_nodes);
+  std::span<const double> v = v_in;
+  if (par_.comm != nullptr) {  // δμ_t and the SA edges read the ghosts' δQ and δν̃: their owners'
+    vx_.assign(v_in.begin(), v_in.begin() + static_cast<std::ptrdiff_t>(6 * n));
+    exchange(vx_);
+    v = vx_;
+  }
   dmut_.resize(n);
   sa_.apply(v.first(5 * n), v.subspan(5 * n, n), out.subspan(5 * n, n), dmut_);
   mean_.apply(v.first(5 * n), out.first(5 * n), dmut_);
@@ -262,6 +294,7 @@ void RansLinearisation::apply_transpose(std::span<const double> psi, std::span<d
   dmut_.resize(n);
   mean_.apply_transpose(psi.first(5 * n), out.first(5 * n), dmut_);  // dmut_ holds μ̄_t here
   sa_.apply_transpose(psi.subspan(5 * n, n), dmut_, out.first(5 * n), out.subspan(5 * n, n));
+  if (par_.comm != nullptr) accumulate(out);  // transpose of apply's input exchange
 }
 
 }  // namespace rmdo::flow::adjoint

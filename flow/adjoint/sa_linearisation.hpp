@@ -16,7 +16,16 @@
 /// viscous terms' gradient method; their transposes are gradient_transpose.hpp's.
 ///
 /// RansLinearisation couples it with the mean-flow LinearisedResidual (viscous, eddy
-/// viscosity μ_t(Q, ν̃) as its input): J v and Jᵀ ψ of the whole 6-per-node system. One rank.
+/// viscosity μ_t(Q, ν̃) as its input): J v and Jᵀ ψ of the whole 6-per-node system.
+///
+/// Partitioned grids (a ParallelContext, as LinearisedResidual): the state, ν̃ and the wall
+/// distance must hold their ghosts' values (the distance to the whole grid's walls,
+/// grids::compute_wall_distance(comm, dm)); the rows are the owned nodes' (ghost rows zero).
+/// RansLinearisation::apply exchanges the ghost entries of its input (δμ_t and the SA edge
+/// terms read them) and the SA residual's ∇δν̃ as the residual exchanges ∇ν̃ (the vorticity is
+/// an owned node's own); apply_transpose adds the ghosts' ∇ν̃ adjoint onto their owners before
+/// its Gᵀ and, at the end, the ghost entries of the result onto their owners (the transposes of
+/// those exchanges). Both are collective.
 #include <span>
 #include <vector>
 
@@ -38,15 +47,18 @@ class SaLinearisation {
   /// gradient method and the free stream. sa.freeze_gradient is ignored (the full residual).
   SaLinearisation(const FlowGeometry& geometry, const ResidualParams& mean, const SaParams& sa,
                   std::span<const double> q, std::span<const double> nu_tilde,
-                  std::span<const double> wall_distance);
+                  std::span<const double> wall_distance, ParallelContext parallel = {});
 
   /// out (1 per node) = ∂R_ν̃/∂Q δQ + ∂R_ν̃/∂ν̃ δν̃; dmut (1 per node) = δμ_t of the same
-  /// perturbation. Both overwritten.
+  /// perturbation. Both overwritten. Partitioned: dq and dnt must hold their ghosts' values;
+  /// ghost rows of out are zero, dmut is every local node's.
   void apply(std::span<const double> dq, std::span<const double> dnt, std::span<double> out,
              std::span<double> dmut) const;
   /// For the adjoint ψ_ν̃ of R_ν̃ and μ̄_t (the mean flow's adjoint of its eddy viscosity):
   /// qbar (5 per node) += (∂R_ν̃/∂Q)ᵀ ψ_ν̃ + (∂μ_t/∂Q)ᵀ μ̄_t, ntbar (1 per node, overwritten)
-  /// = (∂R_ν̃/∂ν̃)ᵀ ψ_ν̃ + (∂μ_t/∂ν̃)ᵀ μ̄_t.
+  /// = (∂R_ν̃/∂ν̃)ᵀ ψ_ν̃ + (∂μ_t/∂ν̃)ᵀ μ̄_t. Partitioned: ψ_ν̃'s ghost entries are not read;
+  /// the ghost entries of qbar and ntbar receive the ghosts' contributions, which the caller
+  /// adds onto their owners (the transpose of the exchange of apply's input).
   void apply_transpose(std::span<const double> psi, std::span<const double> mutbar, std::span<double> qbar,
                        std::span<double> ntbar) const;
 
@@ -61,6 +73,7 @@ class SaLinearisation {
   static constexpr int n_edge = 16;  // ν̃_i, ν̃_j, ν_i, ν_j, u_i (3), u_j (3), ∇ν̃_i (3), ∇ν̃_j (3)
   static constexpr int n_src = 11;   // ν̃, ν, ∂u_a/∂x_d (9, a-major)
   const FlowGeometry& g_;
+  ParallelContext par_;
   GradientMethod method_ = GradientMethod::green_gauss;
   std::vector<double> residual_, mu_t_;
   std::vector<Block> prim_jacobian_;                 // per node ∂w/∂Q
@@ -75,13 +88,16 @@ class SaLinearisation {
 class RansLinearisation {
  public:
   /// Linearises the coupled residual at (q, turbulence.nu_tilde); params.viscous.enabled must
-  /// be set. `geometry` must outlive this object.
+  /// be set. `geometry` must outlive this object. Partitioned: `parallel` (whose views must
+  /// outlive this object), q and `turbulence` with their ghosts' values.
   RansLinearisation(const FlowGeometry& geometry, const ResidualParams& params, std::span<const double> q,
-                    const TurbulenceState& turbulence, bool store_edge_jacobians = true);
+                    const TurbulenceState& turbulence, bool store_edge_jacobians = true,
+                    ParallelContext parallel = {});
 
   /// 6 per node: 5 n conservative entries, then n ν̃ entries.
   std::size_t n_unknowns() const { return static_cast<std::size_t>(6 * g_.n_nodes); }
-  /// out = J v, out = Jᵀ ψ (both overwritten; layout [Q | ν̃]).
+  /// out = J v, out = Jᵀ ψ (both overwritten; layout [Q | ν̃]). Partitioned: v's and ψ's ghost
+  /// entries are not read, ghost rows of out are zero; collective.
   void apply(std::span<const double> v, std::span<double> out) const;
   void apply_transpose(std::span<const double> psi, std::span<double> out) const;
   /// (R, R_ν̃) at the linearisation state, layout [Q | ν̃].
@@ -94,12 +110,15 @@ class RansLinearisation {
   std::size_t scratch_capacity() const { return dmut_.capacity(); }
   static ResidualWorkspace<double> workspace(const ResidualParams& params, std::span<const double> q,
                                              const TurbulenceState& t);
+  void exchange(std::span<double> x) const;    // Q part (5 a node) and ν̃ part: ghosts from owners
+  void accumulate(std::span<double> x) const;  // its transpose: ghosts added onto owners, then zero
   const FlowGeometry& g_;
+  ParallelContext par_;
   ResidualWorkspace<double> ws_;
   LinearisedResidual mean_;
   SaLinearisation sa_;
   std::vector<double> residual_;
-  mutable std::vector<double> dmut_, ntbar_;
+  mutable std::vector<double> dmut_, ntbar_, vx_;
 };
 
 }  // namespace rmdo::flow::adjoint

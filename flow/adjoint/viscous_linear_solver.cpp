@@ -21,9 +21,15 @@ double norm2(std::span<const double> x) {
 
 SaPointImplicit::SaPointImplicit(const FlowGeometry& geometry, const ResidualParams& mean, const SaParams& sa_in,
                                  std::span<const double> q, std::span<const double> nt,
-                                 std::span<const double> dist, PointImplicitParams sweeps)
-    : g_(geometry), sp_(sweeps) {
-  RMDO_CHECK(g_.n_owned == g_.n_nodes, InputError, "the SA point-implicit operator runs on one rank");
+                                 std::span<const double> dist, PointImplicitParams sweeps,
+                                 ParallelContext parallel)
+    : g_(geometry), sp_(sweeps), par_(parallel) {
+  RMDO_CHECK(g_.n_owned == g_.n_nodes || (par_.comm != nullptr && par_.mesh != nullptr), InputError,
+             "the SA point-implicit operator of a partitioned grid needs its ParallelContext");
+  if (par_.comm != nullptr && par_.comm->size() == 1) par_ = {};
+  n_colours_ = par_.comm != nullptr
+                   ? static_cast<int>(par_.comm->all_reduce_max(static_cast<std::int64_t>(g_.n_colours)))
+                   : g_.n_colours;
   RMDO_CHECK(sp_.sweeps >= 1 && sp_.cfl > 0.0, InputError,
              "SA point-implicit operator: sweeps " << sp_.sweeps << " (expected >= 1), cfl " << sp_.cfl
                                                    << " (expected > 0)");
@@ -32,8 +38,18 @@ SaPointImplicit::SaPointImplicit(const FlowGeometry& geometry, const ResidualPar
   SaWorkspace<double> ws;
   const auto n = static_cast<std::size_t>(g_.n_nodes);
   std::vector<double> r(n);
-  compute_sa_residual<double>(g_, mean, sa, q, nt, dist, r, ws);
+  compute_sa_residual<double>(g_, mean, sa, q, nt, dist, r, ws, par_);
   assemble_sa_jacobian(g_, sa, nt, dist, ws, jac_);
+  if (par_.comm != nullptr) {
+    // A ghost's wall row (its owner's unit row: no off-diagonal entries) is known to the owner
+    // only (the boundary list is the owned nodes'); the transposed sweep reads ghosts' rows.
+    std::vector<double> wall(n, 0.0);
+    for (std::size_t i = 0; i < static_cast<std::size_t>(g_.n_owned); ++i) wall[i] = ws.wall[i] ? 1.0 : 0.0;
+    grids::halo_exchange(*par_.comm, *par_.mesh, wall, 1);
+    for (Index e = 0; e < g_.edges.n_edges(); ++e)
+      for (int s = 0; s < 2; ++s)
+        if (wall[static_cast<std::size_t>(g_.edges.nodes[e][s])] != 0.0) jac_.edge[e][s] = 0.0;
+  }
   // The SA solver's pseudo-time term λ/CFL (flow/turbulence/sa_solver.cpp).
   std::vector<double> lambda(n, 0.0);
   const auto& w = ws.prim;
@@ -59,6 +75,7 @@ SaPointImplicit::SaPointImplicit(const FlowGeometry& geometry, const ResidualPar
 }
 
 void SaPointImplicit::apply(std::span<const double> x, std::span<double> y) const {
+  RMDO_CHECK(par_.comm == nullptr, InputError, "SaPointImplicit::apply (M x) is for one rank");
   const auto& E = g_.edges;
   for (Index i = 0; i < g_.n_nodes; ++i) {
     double acc = diag_[i] * x[i];
@@ -74,8 +91,12 @@ void SaPointImplicit::apply(std::span<const double> x, std::span<double> y) cons
 
 void SaPointImplicit::pass(std::span<const double> b, std::span<double> x, bool forward, bool transposed) const {
   const auto& E = g_.edges;
-  for (int k = 0; k < g_.n_colours; ++k) {
-    const int c = forward ? k : g_.n_colours - 1 - k;
+  for (int k = 0; k < n_colours_; ++k) {
+    const int c = forward ? k : n_colours_ - 1 - k;
+    if (c >= g_.n_colours) {  // a colour with no node on this rank: only the exchange
+      if (par_.comm != nullptr) grids::halo_exchange(*par_.comm, *par_.mesh, x.first(static_cast<std::size_t>(g_.n_nodes)), 1);
+      continue;
+    }
     for (const Index i : g_.colour_nodes[static_cast<std::size_t>(c)]) {
       double bb = b[i];
       for (Index p = E.node_offsets[i]; p < E.node_offsets[i + 1]; ++p) {
@@ -89,6 +110,8 @@ void SaPointImplicit::pass(std::span<const double> b, std::span<double> x, bool 
       }
       x[i] = bb / diag_[i];
     }
+    // The neighbours on other ranks read the owners' new values.
+    if (par_.comm != nullptr) grids::halo_exchange(*par_.comm, *par_.mesh, x.first(static_cast<std::size_t>(g_.n_nodes)), 1);
   }
 }
 
@@ -108,8 +131,6 @@ ViscousLinearSolver::ViscousLinearSolver(const FlowGeometry& geometry, const Res
                                          LinearSolverParams solver, ParallelContext parallel)
     : g_(geometry), sp_(solver), par_(parallel) {
   if (par_.comm != nullptr && par_.comm->size() == 1) par_ = {};
-  RMDO_CHECK(turbulence == nullptr || par_.comm == nullptr, InputError,
-             "the RANS-SA adjoint solver runs on one rank (the laminar one runs partitioned)");
   RMDO_CHECK(sp_.max_iterations >= 1 && sp_.residual_drop_orders > 0.0 && sp_.gmres_restart >= 1, InputError,
              "adjoint linear solver: max_iterations " << sp_.max_iterations << ", residual_drop_orders "
                                                       << sp_.residual_drop_orders << ", gmres_restart "
@@ -118,10 +139,10 @@ ViscousLinearSolver::ViscousLinearSolver(const FlowGeometry& geometry, const Res
   const auto nn = static_cast<std::size_t>(g_.n_nodes);
   pre_ = std::make_unique<PointImplicitOperator>(geometry, params, q, solver.preconditioner, par_);
   if (turbulence) {
-    rans_ = std::make_unique<RansLinearisation>(geometry, params, q, *turbulence, solver.store_edge_jacobians);
+    rans_ = std::make_unique<RansLinearisation>(geometry, params, q, *turbulence, solver.store_edge_jacobians, par_);
     PointImplicitParams sp = solver.preconditioner;
     sa_pre_ = std::make_unique<SaPointImplicit>(geometry, params, turbulence->sa, q, turbulence->nu_tilde,
-                                                turbulence->wall_distance, sp);
+                                                turbulence->wall_distance, sp, par_);
     n_ = 6 * nn;
   } else {
     laminar_ = std::make_unique<LinearisedResidual>(geometry, params, q, ws_, solver.store_edge_jacobians, par_);
@@ -192,9 +213,13 @@ double ViscousLinearSolver::dot_owned(std::span<const double> a, std::span<const
     for (std::size_t i = 0; i < n_; ++i) s += a[i] * b[i];
     return s;
   }
-  double s = 0.0;  // laminar (5 per node): the owned rows
+  double s = 0.0;  // the owned rows: of Q (5 per node), and of ν̃ ([Q | ν̃], RANS)
   const auto n = static_cast<std::size_t>(n_eq * g_.n_owned);
   for (std::size_t i = 0; i < n; ++i) s += a[i] * b[i];
+  if (rans_) {
+    const auto n5 = static_cast<std::size_t>(n_eq * g_.n_nodes);
+    for (std::size_t i = n5; i < n5 + static_cast<std::size_t>(g_.n_owned); ++i) s += a[i] * b[i];
+  }
   return par_.comm->all_reduce_sum(s);
 }
 
@@ -217,8 +242,10 @@ NewtonPolishResult newton_polish_viscous(const FlowGeometry& g, const ResidualPa
     out.linear_iterations += res.iterations;
     for (std::size_t i = 0; i < n5; ++i) q[i] += dx[i];
     if (partitioned) grids::halo_exchange(*parallel.comm, *parallel.mesh, q, n_eq);  // the owners' update
-    if (turbulence)
+    if (turbulence) {
       for (std::size_t i = 0; i < turbulence->nu_tilde.size(); ++i) turbulence->nu_tilde[i] += dx[n5 + i];
+      if (partitioned) grids::halo_exchange(*parallel.comm, *parallel.mesh, turbulence->nu_tilde, 1);
+    }
     out.steps = step + 1;
   }
   return out;

@@ -10,10 +10,10 @@
 /// pseudo-time term, relaxed by multicolour Gauss–Seidel: P = diag(P_Q, P_ν̃), the loose
 /// coupling of the primal (mean flow and SA each relaxed with the other frozen). The transposed
 /// sweeps of both blocks are exact transposes of the forward ones, so the adjoint defect
-/// correction is the transpose of the tangent one. Defect correction or GMRES(m). Laminar:
-/// also on a partitioned grid (a ParallelContext, as FlowLinearSolver: the linearised residual
-/// and the point-implicit sweeps exchange, inner products run over the owned rows); RANS–SA:
-/// one rank.
+/// correction is the transpose of the tangent one. Defect correction or GMRES(m). Laminar and
+/// RANS–SA also on a partitioned grid (a ParallelContext, as FlowLinearSolver: the linearised
+/// residual and the point-implicit sweeps of both blocks exchange, inner products run over the
+/// owned rows of Q and of ν̃).
 #include <memory>
 #include <span>
 #include <vector>
@@ -27,21 +27,26 @@ namespace rmdo::flow::adjoint {
 
 /// The SA block of the preconditioner: M_ν̃ = V/Δt + ∂R_ν̃/∂ν̃ (first order, frozen ν̃ gradient,
 /// exactly the SA solver's operator, Eq. T.13) relaxed by `sweeps` multicolour Gauss–Seidel
-/// passes, forward (P ≈ M⁻¹) and transposed (Pᵀ). Wall rows are unit rows.
+/// passes, forward (P ≈ M⁻¹) and transposed (Pᵀ). Wall rows are unit rows. Partitioned (a
+/// ParallelContext): the global colouring's colours in turn, x exchanged after each (as the SA
+/// solver's sweeps), the ghosts' wall rows taken from their owners (the transposed sweep reads
+/// a ghost's row), so P and Pᵀ are the one-rank operators.
 class SaPointImplicit {
  public:
   SaPointImplicit(const FlowGeometry& geometry, const ResidualParams& mean, const SaParams& sa,
                   std::span<const double> q, std::span<const double> nu_tilde, std::span<const double> wall_distance,
-                  PointImplicitParams sweeps);
+                  PointImplicitParams sweeps, ParallelContext parallel = {});
   void apply_inverse(std::span<const double> b, std::span<double> x) const;
   void apply_inverse_transpose(std::span<const double> b, std::span<double> x) const;
-  /// y = M x (for tests).
+  /// y = M x (for tests; one rank).
   void apply(std::span<const double> x, std::span<double> y) const;
 
  private:
   void pass(std::span<const double> b, std::span<double> x, bool forward, bool transposed) const;
   const FlowGeometry& g_;
   PointImplicitParams sp_;
+  ParallelContext par_;
+  int n_colours_ = 0;  // the global colouring's (every rank passes each colour and exchanges)
   SaJacobian jac_;
   std::vector<double> diag_;
 };
@@ -50,7 +55,8 @@ class ViscousLinearSolver {
  public:
   /// Linearises at `q` (laminar: `turbulence` null) or at (q, turbulence->nu_tilde) (RANS)
   /// and builds the preconditioner. params.viscous.enabled must be set. `geometry` and
-  /// `turbulence` must outlive the solver. One rank.
+  /// `turbulence` must outlive the solver. Partitioned: q and `turbulence` (ν̃, the wall
+  /// distance) with their ghosts' values.
   ViscousLinearSolver(const FlowGeometry& geometry, const ResidualParams& params, std::span<const double> q,
                       const TurbulenceState* turbulence, LinearSolverParams solver, ParallelContext parallel = {});
 
@@ -91,8 +97,8 @@ class ViscousLinearSolver {
 
 /// Newton steps with the exact Jacobian (GMRES, the preconditioner above) on the laminar or
 /// RANS residual: (Q, ν̃) ← (Q, ν̃) − J⁻¹ R, to machine level (newton_polish.hpp, viscous).
-/// `turbulence` (null: laminar) has its ν̃ updated in place. Laminar also partitioned (`parallel`;
-/// q's ghosts exchanged after every step); RANS–SA one rank.
+/// `turbulence` (null: laminar) has its ν̃ updated in place. Also partitioned (`parallel`; q's
+/// and ν̃'s ghosts exchanged after every step).
 NewtonPolishResult newton_polish_viscous(const FlowGeometry& geometry, const ResidualParams& params,
                                          std::vector<double>& q, TurbulenceState* turbulence,
                                          const NewtonPolishParams& newton = {}, ParallelContext parallel = {});

@@ -273,8 +273,8 @@ void viscous_output_state_gradient(const OutputFunction& f, const OutputContext&
   }
   if (rp.viscous.enabled) gradient_transpose(g, method, gbar, wbar);
   if (partitioned(ctx.comm)) {  // the friction's node gradients reach ghost rows: their owners'
-    RMDO_CHECK(ctx.mesh != nullptr && t == nullptr, InputError,
-               "viscous output gradient on a partitioned grid: needs OutputContext::mesh, and laminar flow");
+    // μ̄_t sits on the owned wall nodes only (the boundary entries are the owned nodes').
+    RMDO_CHECK(ctx.mesh != nullptr, InputError, "viscous output gradient on a partitioned grid: needs OutputContext::mesh");
     grids::halo_accumulate(*ctx.comm, *ctx.mesh, wbar, 5);
     std::fill(wbar.begin() + 5 * static_cast<std::ptrdiff_t>(g.n_owned), wbar.end(), 0.0);
   }
@@ -328,8 +328,8 @@ void viscous_residual_freestream_derivative(const FlowGeometry& g, const Residua
   using D1 = Dual<1>;
   check_viscous_adjoint_supported(g, params, "free-stream sensitivity");
   if (parallel.comm != nullptr && parallel.comm->size() == 1) parallel = {};
-  RMDO_CHECK(g.n_owned == g.n_nodes || (parallel.comm != nullptr && t == nullptr), InputError,
-             "viscous free-stream sensitivity on a partitioned grid: needs its ParallelContext, and laminar flow");
+  RMDO_CHECK(g.n_owned == g.n_nodes || parallel.comm != nullptr, InputError,
+             "viscous free-stream sensitivity on a partitioned grid: needs its ParallelContext");
   const auto n = static_cast<std::size_t>(g.n_nodes);
   std::fill(drdv.begin(), drdv.begin() + static_cast<std::ptrdiff_t>(t ? 6 * n : 5 * n), 0.0);
   // The farfield kernel with the free stream active (Eq. A.15).
@@ -365,9 +365,17 @@ void viscous_residual_freestream_derivative(const FlowGeometry& g, const Residua
       SaParams sa = t->sa;
       sa.freeze_gradient = false;
       compute_sa_residual<D1b>(g, params, sa, qd, ntd, t->wall_distance, rs, saws);
+      if (parallel.comm != nullptr) {
+        // The edge terms read the ghosts' ∇ν̃: their owners' (as the residual exchanges it; a
+        // constant here, only the ratio is active).
+        std::vector<double> gv(saws.gradient.size());
+        for (std::size_t k = 0; k < gv.size(); ++k) gv[k] = saws.gradient[k].value();
+        grids::halo_exchange(*parallel.comm, *parallel.mesh, gv, 3);
+        for (std::size_t k = 3 * static_cast<std::size_t>(g.n_owned); k < gv.size(); ++k) saws.gradient[k] = D1b(gv[k]);
+      }
       std::fill(rs.begin(), rs.end(), D1b(0.0));
       add_sa_scale_change<D1b>(g, sa, ntd, t->wall_distance, saws, D1b(1.0, {1.0 / params.freestream.mach}), rs);
-      for (std::size_t i = 0; i < n; ++i) drdv[5 * n + i] = rs[i].deriv(0);
+      for (std::size_t i = 0; i < static_cast<std::size_t>(g.n_owned); ++i) drdv[5 * n + i] = rs[i].deriv(0);
     }
   }
 }

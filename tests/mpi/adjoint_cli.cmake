@@ -75,17 +75,29 @@ target_link_libraries(mpi_adjoint_cli_laminar_compare PRIVATE rotormdo::core GTe
 target_compile_definitions(mpi_adjoint_cli_laminar_compare PRIVATE RMDO_ADJOINT_CLI_DIR="${adjoint_cli_laminar_dir}")
 add_test(NAME mpi.adjoint_cli_laminar.compare COMMAND mpi_adjoint_cli_laminar_compare)
 set_tests_properties(mpi.adjoint_cli_laminar.compare PROPERTIES LABELS mpi FIXTURES_REQUIRED adjoint_cli_laminar_runs)
-# What still needs one rank is refused before the grid is read, naming the key: RANS-SA, and
-# [shape] on a viscous case.
-add_test(NAME mpi.adjoint_cli_laminar.refuses_rans
-         COMMAND ${RMDO_MPIEXEC} --allow-run-as-root --oversubscribe -np 2 $<TARGET_FILE:rotormdo> adjoint
-                 ${CMAKE_CURRENT_SOURCE_DIR}/adjoint_cli_laminar_case.toml --set equations.type=rans-sa
-                 --set grid.file=${adjoint_cli_laminar_dir}/plate.ugrid --output ${adjoint_cli_laminar_dir}/rans)
+# RANS-SA (adjoint_cli_rans_case.toml: the same plate at Re 2e5): the partitioned coupled
+# [Q | nu_tilde] linearisation and SA point-implicit block, the Newton polish of the coupled
+# residual, the wall distance to the whole grid's walls, dR/dM of both residuals: gradients on 1
+# and 3 ranks to 1e-10 relative (issue 4; measured 3.7e-13). ~2 s CPU a run.
+set(adjoint_cli_rans_dir ${CMAKE_CURRENT_BINARY_DIR}/adjoint_cli_rans)
+foreach(np 1 3)
+  add_test(NAME mpi.adjoint_cli_rans.np${np}
+           COMMAND ${RMDO_MPIEXEC} --allow-run-as-root --oversubscribe -np ${np} $<TARGET_FILE:rotormdo> adjoint
+                   ${CMAKE_CURRENT_SOURCE_DIR}/adjoint_cli_rans_case.toml
+                   --set grid.file=${adjoint_cli_laminar_dir}/plate.ugrid --output ${adjoint_cli_rans_dir}/np${np})
+  set_tests_properties(mpi.adjoint_cli_rans.np${np} PROPERTIES LABELS mpi PROCESSORS ${np} TIMEOUT 300
+                       FIXTURES_REQUIRED adjoint_cli_laminar_grid FIXTURES_SETUP adjoint_cli_rans_runs)
+endforeach()
+add_executable(mpi_adjoint_cli_rans_compare ${CMAKE_CURRENT_LIST_DIR}/test_adjoint_cli_compare.cpp)
+target_link_libraries(mpi_adjoint_cli_rans_compare PRIVATE rotormdo::core GTest::gtest_main)
+target_compile_definitions(mpi_adjoint_cli_rans_compare PRIVATE RMDO_ADJOINT_CLI_DIR="${adjoint_cli_rans_dir}")
+add_test(NAME mpi.adjoint_cli_rans.compare COMMAND mpi_adjoint_cli_rans_compare)
+set_tests_properties(mpi.adjoint_cli_rans.compare PROPERTIES LABELS mpi FIXTURES_REQUIRED adjoint_cli_rans_runs)
+# What still needs one rank is refused before the grid is read, naming the key: [shape] on a
+# viscous case.
 add_test(NAME mpi.adjoint_cli_laminar.refuses_viscous_shape
          COMMAND ${RMDO_MPIEXEC} --allow-run-as-root --oversubscribe -np 2 $<TARGET_FILE:rotormdo> adjoint
                  ${CMAKE_CURRENT_SOURCE_DIR}/adjoint_cli_laminar_case.toml --set shape.type=ffd --set shape.patch=plate
                  --set grid.file=${adjoint_cli_laminar_dir}/plate.ugrid --output ${adjoint_cli_laminar_dir}/shape)
-set_tests_properties(mpi.adjoint_cli_laminar.refuses_rans PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 120
-                     PASS_REGULAR_EXPRESSION "equations.type.*RANS-SA adjoint runs on one rank")
 set_tests_properties(mpi.adjoint_cli_laminar.refuses_viscous_shape PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 120
                      PASS_REGULAR_EXPRESSION "shape.type.*viscous shape gradients run on one rank")
