@@ -126,8 +126,11 @@ TrimDriverResult drive_trim(const std::function<Eigen::Vector3d(const Eigen::Vec
       continue;
     }
     const Eigen::Vector3d dx = xt - x;
+    // A stall: the step bought less than stall_ratio of the decrease the Jacobian promised
+    // (a capped or halved step promises only its share, so it does not count as one).
+    const double promised = norm(r) - (r + j * dx).norm();
+    const bool stalled = promised > 0.0 && norm(r) - norm(rt) < options.stall_ratio * promised;
     if (options.broyden) j += ((rt - r) - j * dx) * dx.transpose() / dx.squaredNorm();
-    const bool stalled = norm(rt) > options.stall_ratio * norm(r);
     x = xt;
     r = rt;
     out.controls = x;

@@ -65,9 +65,10 @@ struct TrimDriverOptions {
   int max_halvings = 3;            ///< halvings of a step that does not lower ‖C − C*‖₂
   int max_refreshes = 2;           ///< fresh Jacobians per trim (beyond the first, if none was given)
   bool broyden = true;             ///< rank-one (good Broyden) update after every accepted step
-  /// An accepted step that leaves more than this fraction of ‖C − C*‖₂ counts as a stall and
-  /// refreshes the Jacobian (while refreshes are left).
-  double stall_ratio = 0.5;
+  /// An accepted step that lowers ‖C − C*‖₂ by less than this fraction of what the Jacobian
+  /// promised for it (‖r‖ − ‖r + J Δθ‖) counts as a stall and refreshes the Jacobian (while
+  /// refreshes are left).
+  double stall_ratio = 0.25;
 };
 
 /// One residual evaluation of the driver.
