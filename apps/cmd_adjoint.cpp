@@ -131,6 +131,12 @@ void check_case_supported(const Config& cfg, const flow::FlowCase& c, const Comm
   RMDO_CHECK(!c.two_dimensional, InputError,
              cfg.where("grid.two_dimensional") << ": rotormdo adjoint runs on the extruded grid only (the 2-D mode "
                                                   "has the same solution): set [grid] two_dimensional = false");
+  // The correction's Γ(Q) is held fixed in every linearisation here (flow/farfield_vortex.hpp):
+  // the adjoint of that operator is not the adjoint of the corrected residual.
+  RMDO_CHECK(!c.residual.farfield_vortex.enabled, InputError,
+             cfg.where("boundary.farfield_vortex") << ": rotormdo adjoint does not linearise the far-field vortex "
+                                                      "correction (its circulation depends on the lift of the state); "
+                                                      "set [boundary] farfield_vortex = false");
 }
 
 void run_adjoint(const AdjointArgs& args, ExitStatus& status) {

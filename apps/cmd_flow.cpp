@@ -21,6 +21,7 @@
 #include "core/run_summary.hpp"
 #include "flow/boundary_specs.hpp"
 #include "flow/distributed_flow_grid.hpp"
+#include "flow/farfield_vortex_update.hpp"
 #include "flow/two_dimensional.hpp"
 #include "flow/flow_case.hpp"
 #include "flow/flow_outputs.hpp"
@@ -165,6 +166,13 @@ void run_flow(const FlowArgs& args, ExitStatus& status) {
     }
   }
   const flow::FlowGeometry& solver_geometry = planar ? planar->geometry : geometry;
+  if (c.residual.farfield_vortex.enabled) {  // Γ = L'/(ρ∞U∞) needs the section's span (flow/farfield_vortex.hpp)
+    RMDO_CHECK(!planar || planar->span_axis == 1, InputError,
+               c.grid_file.string() << ": the far-field vortex correction needs a section in the x-z plane "
+                                       "(extruded along y); this 2-D grid's span axis is "
+                                    << planar->span_axis);
+    c.residual.farfield_vortex.span = planar ? planar->span : flow::one_layer_span(geometry, comm, c.grid_file.string());
+  }
   if (comm.is_root()) fs::create_directories(c.output_dir);
   comm.barrier();
 

@@ -171,7 +171,7 @@ void register_airfoil(CLI::App& grid, ExitStatus& status) {
   cmd->add_option("--around", p.n_around, "surface nodes around the section")->capture_default_str();
   cmd->add_option("--layers", p.n_layers, "cell layers from the wall to the farfield")->capture_default_str();
   cmd->add_option("--first-spacing", p.first_spacing, "first wall-normal spacing (chords)")->capture_default_str();
-  cmd->add_option("--farfield", p.farfield_radius, "farfield radius (chords, >= 50)")->capture_default_str();
+  cmd->add_option("--farfield", p.farfield_radius, "farfield radius (chords, >= 5)")->capture_default_str();
   cmd->add_option("--clustering", p.le_te_clustering, "0 uniform .. 1 cosine LE/TE clustering")->capture_default_str();
   cmd->add_option("--trailing-edge", args->trailing_edge, "auto|sharp|blunt")->capture_default_str();
   cmd->add_option("--naca-te", args->naca_te,

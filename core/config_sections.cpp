@@ -52,6 +52,11 @@ void declare_equations_keys(ConfigSchema& schema) {
 
 void declare_boundary_keys(ConfigSchema& schema) {
   auto s = schema.section("boundary", "Boundary conditions that override the grid's own (.mapbc, markers).");
+  s.boolean("farfield_vortex", false,
+            "2-D lifting sections: the farfield state is the free stream plus the compressible point vortex of the "
+            "current lift (Gamma = L'/(rho U), centred at [reference] moment_center; FLO82/CFL3D's correction), so a "
+            "short far field gives the lift of an infinite one. Steady subsonic `rotormdo flow` on a one-layer "
+            "extrusion along y; refused by `rotormdo adjoint`");
   auto p = s.table_array("patch", "One patch, chosen by `name` or `tag`, and its condition");
   p.string("name", optional_key, "Patch name as the grid file gives it (give `name` or `tag`)");
   p.integer("tag", optional_key, "Patch tag (the grid's boundary face tag)").range(0, 1e9);

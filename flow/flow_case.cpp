@@ -249,6 +249,9 @@ FlowCase load_flow_case(const Config& cfg) {
   nk.gmres_restart = static_cast<int>(cfg.get<std::int64_t>("solver.gmres_restart"));
   nk.gmres_max_iterations = static_cast<int>(cfg.get<std::int64_t>("solver.gmres_iterations"));
   nk.gmres_tolerance = cfg.get<double>("solver.gmres_tolerance");
+  if (cfg.get<std::string>("solver.newton_forcing") == "eisenstat-walker")
+    nk.forcing = SolverParams::NewtonKrylov::Forcing::eisenstat_walker;
+  nk.forcing_max = cfg.get<double>("solver.newton_forcing_max");
   nk.max_update_fraction = cfg.get<double>("solver.newton_max_update");
   nk.freeze_limiter = cfg.get<bool>("solver.newton_freeze_limiter");
   c.backoff.retries = static_cast<int>(cfg.get<std::int64_t>("solver.cfl_backoff_retries"));
@@ -284,6 +287,21 @@ FlowCase load_flow_case(const Config& cfg) {
     RMDO_CHECK(missing == nullptr, InputError,
                cfg.where("grid.two_dimensional") << ": [grid] two_dimensional = true is not available for "
                                                  << missing << "; set it false to run on the extruded grid");
+  }
+  if (cfg.get<bool>("boundary.farfield_vortex")) {  // flow/farfield_vortex.hpp (Eq. F.12a)
+    const double mach = c.residual.freestream.mach;
+    const char* refused = !(mach > 0.0 && mach < 1.0)              ? "a subsonic free stream, 0 < [freestream] mach < 1"
+                          : c.residual.freestream.beta_deg != 0.0 ? "no sideslip ([freestream] beta_deg = 0)"
+                          : c.time_steps > 0                      ? "a steady run ([time] steps = 0)"
+                          : c.rotating_frame || c.motion          ? "a fixed grid (no [motion])"
+                          : c.rotor || c.periodic_sector          ? "a 2-D section, not a rotor ([rotor])"
+                                                                  : nullptr;
+    RMDO_CHECK(refused == nullptr, InputError,
+               cfg.where("boundary.farfield_vortex") << ": [boundary] farfield_vortex = true (the 2-D point-vortex "
+                                                        "far field) needs "
+                                                     << refused);
+    c.residual.farfield_vortex.enabled = true;
+    c.residual.farfield_vortex.center = c.forces.moment_point;
   }
   return c;
 }

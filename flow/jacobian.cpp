@@ -150,7 +150,9 @@ void assemble_first_order_jacobian(const FlowGeometry& g, const ResidualParams& 
     Cons<D5> qi;
     for (int k = 0; k < n_eq; ++k) qi[k] = D5::variable(q[n_eq * b.node + k], k);
     const FlowPatch& patch = g.patches[static_cast<std::size_t>(b.patch)];
-    const auto f = boundary_flux(patch.kind, to_primitive(qi, params.gas), winf, b.area, params.gas, patch.values, vb);
+    const Prim<double> wout =
+        farfield_outside_state(params, patch.kind, g.coords[b.node][0], g.coords[b.node][2], winf);
+    const auto f = boundary_flux(patch.kind, to_primitive(qi, params.gas), wout, b.area, params.gas, patch.values, vb);
     Block& d = jac.diagonal[b.node];
     for (int r = 0; r < 5; ++r)
       for (int c = 0; c < 5; ++c) d[5 * r + c] += f[r].deriv(c);

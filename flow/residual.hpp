@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/mpi_comm.hpp"
+#include "flow/farfield_vortex.hpp"
 #include "flow/flow_geometry.hpp"
 #include "flow/gas.hpp"
 #include "flow/reconstruction.hpp"
@@ -44,6 +45,9 @@ struct ResidualParams {
   /// by the Roe flux and the boundary kernels (Eq. U.9). nullptr: a fixed grid, the residual
   /// is unchanged bit for bit.
   const AleTerms* ale = nullptr;
+  /// Far-field point-vortex correction of 2-D lifting cases (flow/farfield_vortex.hpp): the
+  /// farfield kernel's outside state from Eq. F.12a; disabled by default (uniform free stream).
+  FarfieldVortex farfield_vortex;
 };
 
 /// The parallel layout of a partitioned run (non-owning views; both outlive the residual).
@@ -92,6 +96,14 @@ template <class Scalar>
 void compute_residual(const FlowGeometry& geometry, const ResidualParams& params,
                       std::span<const Scalar> q, std::span<Scalar> r, ResidualWorkspace<Scalar>& ws,
                       const ParallelContext& parallel = {});
+
+/// The outside state a boundary kernel of `kind` at (x, z) sees: with the far-field vortex
+/// correction enabled, a farfield node's Eq. F.12a state; otherwise the free stream `winf`.
+inline Prim<double> farfield_outside_state(const ResidualParams& params, BcKind kind, double x, double z,
+                                           const Prim<double>& winf) {
+  if (!params.farfield_vortex.enabled || kind != BcKind::farfield) return winf;
+  return vortex_farfield_state<double>(params.farfield_vortex, params.freestream, params.gas, x, z);
+}
 
 /// The gradient method of the viscous terms: params.viscous_gradient, else params.gradient.
 inline GradientMethod viscous_gradient_method(const ResidualParams& params) {

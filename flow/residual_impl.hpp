@@ -299,7 +299,10 @@ void residual_body(const Geo& g, const ResidualParams& params, std::span<const S
     const auto& b = g.boundary[ib];
     const FlowPatch& patch = g.patches[static_cast<std::size_t>(b.patch)];
     const Scalar vb(ale ? ale->boundary_face_speeds[ib] : 0.0);
-    Cons<Scalar> f = boundary_flux(patch.kind, ws.prim[b.node], winf, b.area, params.gas, patch.values, vb);
+    // Far-field point-vortex correction (Eq. F.12a): the outside state at this node (passive).
+    const Prim<double> wout = farfield_outside_state(params, patch.kind, rmdo::value(g.coords[b.node][0]),
+                                                     rmdo::value(g.coords[b.node][2]), winf);
+    Cons<Scalar> f = boundary_flux(patch.kind, ws.prim[b.node], wout, b.area, params.gas, patch.values, vb);
     if (viscous && has_boundary_viscous_flux(patch.kind)) {  // Eq. V.7
       const auto fv = vflux.boundary(ws.prim[b.node], vt_gradient(b.node), mu_t(b.node), b.area);
       for (int k = 0; k < n_eq; ++k) f[k] -= fv[k];

@@ -7,6 +7,7 @@
 
 #include "core/errors.hpp"
 #include "flow/block_lu.hpp"
+#include "flow/farfield_vortex_update.hpp"
 #include "flow/gmres.hpp"
 #include "flow/rotating_frame.hpp"
 #include "flow/spectral_radius.hpp"
@@ -92,6 +93,12 @@ SteadySolver::SteadySolver(const FlowGeometry& geometry, ResidualParams residual
   RMDO_CHECK(sp_.newton.jacobian_refresh >= 1, InputError,
              "newton jacobian_refresh must be >= 1, got " << sp_.newton.jacobian_refresh);
   RMDO_CHECK(sp_.linear_iterations >= 0, InputError, "linear_iterations must be >= 0, got " << sp_.linear_iterations);
+  if (rp_.farfield_vortex.enabled) {  // a 2-D model: a one-layer extrusion along y, or its fold
+    const double span = one_layer_span(g_, comm_, "flow: [boundary] farfield_vortex");
+    if (span > 0.0) rp_.farfield_vortex.span = span;
+    RMDO_CHECK(rp_.farfield_vortex.span > 0.0, InputError,
+               "flow: the far-field vortex correction needs the span of the 2-D grid (FarfieldVortex::span)");
+  }
 }
 
 void SteadySolver::initialise_freestream() {
@@ -393,6 +400,10 @@ IterationRecord SteadySolver::iterate() {
   if (start_time_ == 0.0) start_time_ = now_seconds();
   ++iteration_;
   exchange(q_, n_eq);
+  // Far-field vortex correction: Γ of the state whose residual follows, so a converged state
+  // satisfies R(Q; Γ(Q)) = 0 (flow/farfield_vortex.hpp); the Jacobians hold Γ fixed.
+  if (rp_.farfield_vortex.enabled)
+    rp_.farfield_vortex.circulation = farfield_vortex_circulation(g_, q_, rp_, fp_, comm_);
   if (sa_) {
     // Loose coupling: μ_t of the current ν̃, frozen through this mean-flow update.
     sa_->eddy_viscosity(q_, ws_.eddy_viscosity);

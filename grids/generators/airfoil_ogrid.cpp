@@ -66,8 +66,10 @@ double geometric_growth_ratio(double first_spacing, Index n, double distance) {
 
 Mesh generate_airfoil_ogrid(const AirfoilSection& section_in, const AirfoilOgridParams& p) {
   RMDO_CHECK(p.n_layers >= 2, InputError, "O-grid: n_layers must be >= 2, got " << p.n_layers);
-  RMDO_CHECK(p.farfield_radius >= 50.0, InputError,
-             "O-grid: farfield_radius must be >= 50 chords, got " << p.farfield_radius);
+  // Short far fields are for the point-vortex far field ([boundary] farfield_vortex); with the
+  // uniform free stream there the lift is O(c/R) off (docs/verification.md).
+  RMDO_CHECK(p.farfield_radius >= 5.0, InputError,
+             "O-grid: farfield_radius must be >= 5 chords, got " << p.farfield_radius);
   RMDO_CHECK(p.le_te_clustering >= 0.0 && p.le_te_clustering <= 1.0, InputError,
              "O-grid: le_te_clustering must be in [0, 1], got " << p.le_te_clustering);
   RMDO_CHECK(p.span > 0.0, InputError, "O-grid: span must be > 0, got " << p.span);

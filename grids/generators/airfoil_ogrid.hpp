@@ -20,7 +20,7 @@ struct AirfoilOgridParams {
   Index n_around = 128;          ///< distinct surface nodes around the section (incl. base)
   Index n_layers = 48;           ///< cell layers from the wall to the farfield
   double first_spacing = 1e-4;   ///< wall-normal height of the first layer
-  double farfield_radius = 100.0;  ///< circle radius, centred at mid-chord (>= 50 enforced)
+  double farfield_radius = 100.0;  ///< circle radius, centred at mid-chord (>= 5 enforced)
   /// Surface spacing: 0 uniform in arc length, 1 cosine in arc length on each side (clustered
   /// at the leading and trailing edges), linear blend in between.
   double le_te_clustering = 1.0;

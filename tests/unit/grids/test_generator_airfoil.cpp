@@ -290,7 +290,7 @@ TEST(AirfoilOgrid, DeterministicAndRejectsBadParameters) {
   const AirfoilSection sec = naca_section("0012", true);
   EXPECT_EQ(generate_airfoil_ogrid(sec, p).coords, generate_airfoil_ogrid(sec, p).coords);
   AirfoilOgridParams q = p;
-  q.farfield_radius = 20.0;
+  q.farfield_radius = 4.0;
   EXPECT_THROW(generate_airfoil_ogrid(sec, q), InputError);
   q = p;
   q.first_spacing = 10.0;
