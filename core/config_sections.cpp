@@ -153,6 +153,11 @@ void declare_solver_keys(ConfigSchema& schema) {
   s.integer("gmres_restart", 30, "Krylov vectors per GMRES cycle").range(1, 1000);
   s.integer("gmres_iterations", 30, "Largest number of GMRES iterations per Newton step").range(1, 100000);
   s.real("gmres_tolerance", 1e-2, "Relative linear tolerance of each Newton step").range(1e-14, 1.0);
+  s.choice("newton_forcing", "fixed", {"fixed", "eisenstat-walker"},
+           "Linear tolerance of each Newton step: `fixed` is gmres_tolerance; `eisenstat-walker` the forcing term "
+           "of Eisenstat & Walker (1996), choice 2 (gamma 0.9, alpha 2, safeguarded): loose while the residual falls "
+           "slowly, tight when it falls fast, never tighter than half the drop still asked for");
+  s.real("newton_forcing_max", 0.5, "Largest (and first) Eisenstat-Walker forcing term").greater_than(0.0).max(0.99);
   s.real("newton_max_update", 0.2, "Largest relative change of density and energy per Newton update")
       .greater_than(0.0)
       .max(1e6);

@@ -93,6 +93,8 @@ SteadySolver::SteadySolver(const FlowGeometry& geometry, ResidualParams residual
   RMDO_CHECK(sp_.newton.jacobian_refresh >= 1, InputError,
              "newton jacobian_refresh must be >= 1, got " << sp_.newton.jacobian_refresh);
   RMDO_CHECK(sp_.linear_iterations >= 0, InputError, "linear_iterations must be >= 0, got " << sp_.linear_iterations);
+  RMDO_CHECK(sp_.newton.forcing_max > 0.0 && sp_.newton.forcing_max < 1.0, InputError,
+             "newton forcing_max must be in (0, 1), got " << sp_.newton.forcing_max);
   if (rp_.farfield_vortex.enabled) {  // a 2-D model: a one-layer extrusion along y, or its fold
     const double span = one_layer_span(g_, comm_, "flow: [boundary] farfield_vortex");
     if (span > 0.0) rp_.farfield_vortex.span = span;
@@ -138,6 +140,7 @@ void SteadySolver::set_progress(const SolverProgress& p) {
   cfl_ = p.cfl;
   last_residual_ = p.last_residual;
   newton_ = p.newton;
+  forcing_ = 0.0;
   jac_.diagonal.clear();  // re-assembled at the next iteration
 }
 
@@ -378,13 +381,33 @@ double SteadySolver::update_scale(std::span<const double> dq) const {
   return worst > limit ? limit / worst : 1.0;
 }
 
+double SteadySolver::forcing_term(double r) {
+  // Eisenstat & Walker (1996), choice 2 with their γ = 0.9, α = 2 and safeguard; last_residual_
+  // is still the previous iteration's ‖R‖₂ here.
+  const auto& nk = sp_.newton;
+  constexpr double gamma = 0.9, alpha = 2.0;
+  double eta = nk.forcing_max;
+  if (forcing_ > 0.0 && last_residual_ > 0.0) {
+    eta = gamma * std::pow(r / last_residual_, alpha);
+    const double guard = gamma * std::pow(forcing_, alpha);
+    if (guard > 0.1) eta = std::max(eta, guard);
+  }
+  const double target = r0_ * std::pow(10.0, -sp_.residual_drop_orders);
+  if (r > 0.0) eta = std::max(eta, 0.5 * target / r);
+  eta = std::min(eta, nk.forcing_max);
+  forcing_ = eta;
+  return eta;
+}
+
 void SteadySolver::newton_step(IterationRecord& rec) {
   const auto& nk = sp_.newton;
   for (std::size_t k = 0; k < rhs_.size(); ++k) rhs_[k] = -r_[k];
   GmresParams gp;
   gp.restart = nk.gmres_restart;
   gp.max_iterations = nk.gmres_max_iterations;
-  gp.relative_tolerance = nk.gmres_tolerance;
+  gp.relative_tolerance = nk.forcing == SolverParams::NewtonKrylov::Forcing::eisenstat_walker
+                              ? forcing_term(rec.residual_l2)
+                              : nk.gmres_tolerance;
   const auto res = gmres_solve([this](std::span<const double> x, std::span<double> y) { apply_newton_operator(x, y); },
                                [this, &nk](std::span<const double> x, std::span<double> y) {
                                  precondition(x, y, nk.preconditioner_sweeps);

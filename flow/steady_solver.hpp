@@ -80,7 +80,17 @@ struct SolverParams {
     int jacobian_refresh = 1;
     int gmres_restart = 30;
     int gmres_max_iterations = 30;
-    double gmres_tolerance = 1e-2;       ///< relative linear tolerance (inexact Newton)
+    double gmres_tolerance = 1e-2;       ///< relative linear tolerance (inexact Newton), Forcing::fixed
+    /// The relative linear tolerance η_k of Newton step k: `fixed` is gmres_tolerance at every
+    /// step; `eisenstat_walker` is Eisenstat & Walker's (1996) choice 2, η_k = γ (‖R_k‖/‖R_{k−1}‖)^α
+    /// with γ = 0.9, α = 2, safeguarded by γ η_{k−1}^α where that exceeds 0.1, at most
+    /// forcing_max (also the first step's), and at least half the drop still asked for,
+    /// 0.5 ‖R_target‖/‖R_k‖ (the last step is not over-solved): loose while the residual falls
+    /// slowly, tight (down to machine level) when it falls fast. η_{k−1} is not stored in a
+    /// restart: a continued run starts the safeguard afresh.
+    enum class Forcing { fixed, eisenstat_walker };
+    Forcing forcing = Forcing::fixed;
+    double forcing_max = 0.5;
     /// Largest relative change of ρ and ρE at any node in one update; larger steps are scaled
     /// down (the same factor everywhere, so the direction stays the Newton direction).
     double max_update_fraction = 0.2;
@@ -240,6 +250,8 @@ class SteadySolver {
   double start_time_ = 0.0;
   bool newton_ = false;
   double cfl_ = 0.0, last_residual_ = 0.0;
+  double forcing_ = 0.0;  // η of the last Newton step (NewtonKrylov::Forcing), 0 before the first
+  double forcing_term(double residual_l2);
   int jacobian_age_ = -1;  // iterations since the first-order Jacobian was assembled (-1: never)
   std::vector<double> q_, r_, dq_, dt_, rhs_, work_;
   ResidualWorkspace<double> ws_;

@@ -12,7 +12,9 @@
 // peak memory), --verbose 1 (one line per iteration), --two-d 1 (the 2-D mode of
 // flow/two_dimensional.hpp: the extruded NACA mesh folded onto its 2-D points; --reduced 0 keeps
 // its ILU(0) and first-order products on 5×5 blocks instead of 4×4, for before/after runs),
-// --linear-tolerance (of the start-up GMRES, 0.1), and --case wing3d --mesh <wing3d_50k.su2>
+// --linear-tolerance (of the start-up GMRES, 0.1), --renumber rcm (reverse Cuthill–McKee node
+// order, as [grid] renumber), --forcing ew [--forcing-max 0.5] (the Newton steps' Eisenstat–Walker
+// forcing term instead of the fixed tolerance 1e-2), and --case wing3d --mesh <wing3d_50k.su2>
 // for the 3-D peer mesh of ../shared/peers/wing3d (ONERA M6 planform, M 0.84, α 3.06°; gunzip it
 // outside the repository first). The kernel table splits one iteration into its parts (node
 // gradients, time step, first-order Jacobian by the analytic Roe blocks and by the Dual<10>
@@ -35,6 +37,7 @@
 #include "flow/steady_solver.hpp"
 #include "flow/two_dimensional.hpp"
 #include "grids/io/read_mesh.hpp"
+#include "grids/reorder.hpp"
 
 namespace {
 
@@ -54,9 +57,9 @@ int main(int argc, char** argv) {
   double orders = 10.0;
   int repeats = 20;
   bool ilu = false, verbose = false, kernels = true, wing = false, dual_jacobian = false, two_d = false,
-       reduced = true;
+       reduced = true, rcm = false, eisenstat_walker = false;
   int linear_iterations = 0, ramp = 100, gmres_iterations = 30, refresh = 1, newton_refresh = 1;
-  double cfl_max = 200.0, switch_orders = 1.0, newton_cfl_max = 1e8, linear_tolerance = 0.1;
+  double forcing_max = 0.5, cfl_max = 200.0, switch_orders = 1.0, newton_cfl_max = 1e8, linear_tolerance = 0.1;
   for (int a = 1; a + 1 < argc; a += 2) {
     const std::string k = argv[a];
     if (k == "--mesh") mesh_path = argv[a + 1];
@@ -78,12 +81,20 @@ int main(int argc, char** argv) {
     if (k == "--two-d") two_d = std::atoi(argv[a + 1]) != 0;
     if (k == "--reduced") reduced = std::atoi(argv[a + 1]) != 0;
     if (k == "--linear-tolerance") linear_tolerance = std::atof(argv[a + 1]);
+    if (k == "--renumber") rcm = std::string(argv[a + 1]) == "rcm";
+    if (k == "--forcing") eisenstat_walker = std::string(argv[a + 1]) == "ew";
+    if (k == "--forcing-max") forcing_max = std::atof(argv[a + 1]);
   }
   if (!std::filesystem::exists(mesh_path)) {
     std::printf("mesh %s not found: nothing to measure\n", mesh_path.c_str());
     return 0;
   }
   auto mesh = grids::io::read_mesh(mesh_path);
+  if (rcm) {  // --renumber rcm: the nodes in reverse Cuthill–McKee order before the geometry is built
+    const auto r = grids::reorder_rcm(mesh);
+    std::printf("reverse Cuthill-McKee: bandwidth %lld -> %lld\n", static_cast<long long>(r.bandwidth_before),
+                static_cast<long long>(r.bandwidth_after));
+  }
   // SU2's markers: qs_naca0012 (airfoil, farfield) or ../shared/peers/wing3d (wing, symmetry, farfield).
   std::vector<BoundarySpec> specs(wing ? 3 : 2);
   specs[0].patch_name = wing ? "wing" : "airfoil";
@@ -124,6 +135,8 @@ int main(int argc, char** argv) {
   sp.newton.gmres_max_iterations = gmres_iterations;
   sp.newton.cfl_max = newton_cfl_max;
   sp.newton.jacobian_refresh = newton_refresh;
+  if (eisenstat_walker) sp.newton.forcing = SolverParams::NewtonKrylov::Forcing::eisenstat_walker;
+  sp.newton.forcing_max = forcing_max;
   const auto comm = Communicator::serial();
 
   double us_residual = 0.0, us_jvp = 0.0, us_pi = 0.0, us_jac = 0.0, us_jac_dual = 0.0, us_grad = 0.0,
