@@ -11,7 +11,12 @@
 # or the paper's own open-TE equation continued to its root at x = 1.00893), SMALLEST=64 (first
 # level), ITERATIONS=400 (cap per level), OUT=runs/naca0012-family, GRID_ARGS (more options of
 # `rotormdo grid airfoil`, e.g. --mirrored-split for grids mirror-symmetric about the chord),
-# FLOW_ARGS (more options of `rotormdo flow`, e.g. "--set solver.gmres_iterations=60").
+# FLOW_ARGS (more options of `rotormdo flow`, e.g. "--set boundary.farfield_vortex=true" for the
+# point-vortex far field, "--set solver.gradient=green-gauss"), FARFIELD=100 (radius in chords),
+# TWO_D=true (the 2-D mode: the same discrete solution on the 2-D points at a third of the cost;
+# the nodes column then counts 2-D points; false runs the extruded grid).
+# Session 7 (docs/verification.md): NACA_TE=extended GRID_ARGS=--mirrored-split
+#   FLOW_ARGS="--set solver.gradient=green-gauss --set boundary.farfield_vortex=true" ... 256
 set -euo pipefail
 case_name=${1:?case name, e.g. m0.50-a1.25}
 largest=${2:-512}
@@ -21,6 +26,8 @@ naca_te=${NACA_TE:-modified}
 smallest=${SMALLEST:-64}
 iterations=${ITERATIONS:-400}
 out=${OUT:-runs/naca0012-family}
+farfield=${FARFIELD:-100}
+two_d=${TWO_D:-true}
 mkdir -p "$out"
 declare -A layers=([64]=24 [128]=48 [256]=96 [512]=192 [1024]=384)
 declare -A spacing=([64]=1.24e-2 [128]=5.7e-3 [256]=2.73e-3 [512]=1.33e-3 [1024]=6.5e-4)
@@ -34,7 +41,7 @@ for n in 64 128 256 512 1024; do
   grid="$out/$name.ugrid"
   # shellcheck disable=SC2086 # GRID_ARGS is a list of options
   [ -f "$grid" ] || "$exe" grid airfoil --naca 0012 --naca-te "$naca_te" --trailing-edge sharp --wall slip ${GRID_ARGS:-} \
-      --first-spacing "${spacing[$n]}" --around "$n" --layers "${layers[$n]}" --farfield 100 \
+      --first-spacing "${spacing[$n]}" --around "$n" --layers "${layers[$n]}" --farfield "$farfield" \
       --output "$out" --name "$name" > "$out/$name.grid.log"
   run="$out/$case_name-$name"
   case "$grid" in /*) grid_path=$grid ;; *) grid_path=$PWD/$grid ;; esac
@@ -42,7 +49,7 @@ for n in 64 128 256 512 1024; do
   "$exe" flow "$here/$case_name.toml" --output "$run" --set grid.file="$grid_path" \
       --set solver.method=newton-krylov --set solver.preconditioner=ilu0 --set solver.linear_iterations=10 \
       --set solver.cfl_max=1000 --set solver.ramp_iterations=20 --set solver.iterations="$iterations" \
-      --set solver.residual_drop_orders=10 ${FLOW_ARGS:-} > "$run.log" 2>&1 || true
+      --set solver.residual_drop_orders=10 --set grid.two_dimensional="$two_d" ${FLOW_ARGS:-} > "$run.log" 2>&1 || true
   python3 - "$run/summary.json" "$n" "${layers[$n]}" >> "$csv" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1])); f = s["forces"]; n = int(sys.argv[2])
