@@ -21,6 +21,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/adjoint_function_records.hpp"
+#include "apps/adjoint_history.hpp"
 #include "apps/cmd_adjoint_rotor.hpp"
 #include "apps/commands.hpp"
 #include "core/atomic_file.hpp"
@@ -305,7 +306,11 @@ void run_adjoint(const AdjointArgs& args, ExitStatus& status) {
   lp.residual_drop_orders = cfg.get<double>("adjoint.residual_drop_orders");
   if (cfg.get<std::string>("adjoint.method") == "defect-correction") lp.method = adj::LinearMethod::defect_correction;
   int shown = 0;
+  std::vector<std::string> function_names;
+  for (const auto& f : functions) function_names.push_back(f.name);
+  AdjointHistory history(function_names);  // adjoint_history.csv
   const auto progress = [&](const adj::LinearIterationRecord& r) {
+    history.record(r);
     if (!root || (r.iteration % 50 != 0 && shown++ > 0)) return;
     double worst = 0.0;
     for (const double x : r.residual_l2) worst = std::max(worst, x);
@@ -364,6 +369,7 @@ void run_adjoint(const AdjointArgs& args, ExitStatus& status) {
   }
   extra["iterations"] = res.solve.iterations;
   extra["converged"] = res.solve.converged;
+  extra["history_file"] = "adjoint_history.csv";
   extra["newton_steps"] = polish.steps;
   extra["newton_residual_l2"] = polish.residual_l2.back();
   extra["primal_wall_s"] = primal_s;
@@ -372,6 +378,7 @@ void run_adjoint(const AdjointArgs& args, ExitStatus& status) {
   summary.memory.peak_rss_mb = comm.all_reduce_max(peak_rss_mb());
   status.code = exit_code_for(summary.status);
   if (!root) return;
+  history.write(c.output_dir);
   auto j = to_json(summary);
   j["adjoint"] = extra;
   write_file_atomic(c.output_dir / "summary.json", j.dump(2) + "\n");

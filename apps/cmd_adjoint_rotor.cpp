@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/adjoint_function_records.hpp"
+#include "apps/adjoint_history.hpp"
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "core/mpi_comm.hpp"
@@ -65,7 +66,19 @@ void run_rotor_adjoint(const Config& cfg, const flow::FlowCase& c, const std::st
   std::vector<int> shape_vars;
   if (shape_spec) {
     try {
-      shape.emplace(mesh, *shape_spec);
+      // A blade's design variables change every blade alike: the other blade patches follow
+      // the named one as its rigid rotations about the frame's axis (grids/shape ShapeCopy).
+      auto spec = *shape_spec;
+      if (spec.patches.size() == 1) {
+        spec.copies = grids::shape::rotor_blade_copies(mesh, spec.patches.front(), c.rotating_frame->origin,
+                                                       c.rotating_frame->axis);
+        spec.copy_center = c.rotating_frame->origin;
+        spec.copy_axis = c.rotating_frame->axis;
+      }
+      shape.emplace(mesh, spec);
+      if (!spec.copies.empty())
+        std::cout << "rotormdo adjoint: [shape] on " << spec.patches.front() << " moves " << spec.copies.size()
+                  << " more blade(s) alike\n";
     } catch (const InputError& e) {
       RMDO_THROW(InputError, cfg.source_name() << ": [shape]: " << e.what());
     }
@@ -144,7 +157,11 @@ void run_rotor_adjoint(const Config& cfg, const flow::FlowCase& c, const std::st
   adj::FlowLinearSolver linear(geometry, rp, q, lp, parallel);
   const std::vector<adj::RotorVariable> vars = {adj::RotorVariable::omega, adj::RotorVariable::tip_mach};
   int shown = 0;
+  std::vector<std::string> function_names;
+  for (const auto& f : functions) function_names.push_back(f.name);
+  AdjointHistory history(function_names);  // adjoint_history.csv
   const auto res = adj::rotor_adjoint_gradients(linear, ctx, q, functions, vars, [&](const adj::LinearIterationRecord& r) {
+    history.record(r);
     if (r.iteration % 50 != 0 && shown++ > 0) return;
     double worst = 0.0;
     for (const double x : r.residual_l2) worst = std::max(worst, x);
@@ -182,12 +199,16 @@ void run_rotor_adjoint(const Config& cfg, const flow::FlowCase& c, const std::st
         std::cout << functions[k].name << ": d/d" << name << " " << sg.gradient[k][static_cast<std::size_t>(v)] << "\n";
       }
     extra["shape_variables"] = shape->n_variables();
+    std::vector<std::string> moving = shape->spec().patches;
+    for (const auto& cp : shape->spec().copies) moving.push_back(cp.patch);
+    extra["shape_patches"] = moving;  // the parameterised blade, then its rigid copies
     extra["variables"]["shape:twist:k"] = "per degree of twist at station k, nose up about [shape] span_direction";
     extra["variables"]["shape:thickness:k:m"] = "per chord of bump m's thickness at station k";
     extra["variables"]["shape:camber:k:m"] = "per chord of bump m's camber at station k";
     extra["shape_wall_s"] = clock.seconds() - shape_start;
   }
   extra["iterations"] = res.solve.iterations;
+  extra["history_file"] = history.write(c.output_dir);
   extra["converged"] = res.solve.converged;
   extra["newton_steps"] = polish.steps;
   extra["newton_residual_l2"] = polish.residual_l2.back();

@@ -36,7 +36,8 @@ struct ShapeSpec {
   /// by −angle into the base surface's frame, the parameterisation (its sections found on the
   /// base surface; an FFD lattice fixed about the base) is evaluated there and the displacement
   /// rotated back, X_c(D) = X̂_c + R_c (X_b(D; R_cᵀ X̂_c) − R_cᵀ X̂_c): every copy changes as the
-  /// base does, dX_c/dD = R_c dX_b/dD, and D = 0 reproduces it bit for bit (docs/theory.md SH.11).
+  /// base does, dX_c/dD = R_c dX_b/dD, and D = 0 reproduces it bit for bit
+  /// (docs/verification.md, "Flow adjoint: rotating frame").
   std::vector<ShapeCopy> copies;
   Point copy_center{0.0, 0.0, 0.0};
   Point copy_axis{0.0, 0.0, 1.0};
