@@ -6,6 +6,7 @@
 // rule of their terms (test_cli_adjoint_rotor_input.cpp: the input it refuses).
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <string>
 
@@ -83,6 +84,10 @@ TEST(CliAdjointRotor, SlowHoverBladeShapeGradients) {
   const auto j = nlohmann::json::parse(in);
   EXPECT_EQ(j["status"], "converged");
   EXPECT_EQ(j["adjoint"]["shape_variables"].get<int>(), 15);  // 3 twist + 2 × (3 stations × 2 bumps)
+  // Every blade changes alike: blade2 follows blade1 as its rigid copy.
+  EXPECT_EQ(j["adjoint"]["shape_patches"], nlohmann::json::array({"blade1", "blade2"}));
+  EXPECT_EQ(j["adjoint"]["history_file"], "adjoint_history.csv");
+  EXPECT_TRUE(std::filesystem::exists(dir / "run" / "adjoint_history.csv"));
   const auto& g = j["gradient"];
   for (const char* f : {"CT", "CQ", "FM", "CMX", "CMY"}) {
     ASSERT_TRUE(g.contains(f)) << g.dump();

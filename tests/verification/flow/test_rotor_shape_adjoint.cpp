@@ -3,13 +3,15 @@
 // (generated here from cases/caradonna-tung/rotor.toml), collective 8°, M_tip 0.439, steady
 // Euler in the rotating frame, first-order reconstruction (as verification.flow.RotorAdjoint).
 // Blade 1 carries the section parameterisation of grids/shape (twist at three radial stations
-// about the pitch axis, thickness and camber bumps); the reference-grid elasticity carries the
-// surface change into the volume. dC_T, dC_Q, dFM, dC_MX, dC_MY w.r.t. one twist, one thickness
+// about the pitch axis, thickness and camber bumps) and blade 2 follows as its rigid copy
+// (rotated 180° about the shaft: every blade changes alike, as `rotormdo adjoint` sets it up);
+// the reference-grid elasticity carries the surface change into the volume. dC_T, dC_Q, dFM, dC_MX, dC_MY w.r.t. one twist, one thickness
 // and one camber variable by the adjoint against the complex step of the whole pipeline
 // (complex design → complex elasticity solve → complex metrics, face speeds, source volumes and
 // loads → complex rotating-frame solve) (≤ 1e-8) and the tangent (≤ 1e-10).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -86,8 +88,9 @@ std::unique_ptr<Hover> converge() {
   return h;
 }
 
-grids::shape::ShapeSpec blade_shape() {
+grids::shape::ShapeSpec blade_shape(const grids::Mesh& mesh, bool all_blades) {
   grids::shape::ShapeSpec s;
+  if (all_blades) s.copies = grids::shape::rotor_blade_copies(mesh, "blade1", {0.0, 0.0, 0.0}, {0.0, 0.0, 1.0});
   s.kind = grids::shape::ShapeKind::section;
   s.patches = {"blade1"};
   s.section.origin = {0.0, 0.0, 0.0};            // the pitch axis: the x axis (blade 1 along +x)
@@ -98,8 +101,10 @@ grids::shape::ShapeSpec blade_shape() {
   return s;
 }
 
-void expect_rel(double got, double ref, double tol, const std::string& what) {
-  const double rel = std::abs(got - ref) / std::abs(ref);
+// |got − ref| relative to max(|ref|, floor): `floor` is one blade's share of a derivative whose
+// two blade shares nearly cancel (the hub moments).
+void expect_rel(double got, double ref, double tol, const std::string& what, double floor = 0.0) {
+  const double rel = std::abs(got - ref) / std::max(std::abs(ref), floor);
   std::printf("%-28s %+.12e %+.12e  rel %.2e\n", what.c_str(), got, ref, rel);
   EXPECT_LE(rel, tol) << what << ": " << got << " vs " << ref;
 }
@@ -109,7 +114,9 @@ TEST(RotorShapeAdjoint, SlowBladeShapeGradientsMatchComplexStepAndTangent) {
   ASSERT_GE(h->orders, 9.0);
   const auto& c = h->ctx;
   const auto fns = functions();
-  const grids::shape::ShapeParameterisation shape(h->mesh, blade_shape());
+  const grids::shape::ShapeParameterisation shape(h->mesh, blade_shape(h->mesh, true));
+  ASSERT_EQ(shape.spec().copies.size(), 1u);
+  EXPECT_NEAR(std::abs(shape.spec().copies[0].angle_rad), 3.14159265358979323846, 1e-9);
   grids::deformation::DeformationSolverParams dp;
   // Elasticity, its transpose and the complex solve alike: at 1e-13 the transposed solve's error
   // separated adjoint and tangent by 2.8e-10 (the tangent then matched the complex step to 4e-12).
@@ -128,6 +135,17 @@ TEST(RotorShapeAdjoint, SlowBladeShapeGradientsMatchComplexStepAndTangent) {
   ASSERT_TRUE(adj.solve.converged);
   const auto sg = rotor_shape_gradients(h->mesh, solver.linearisation(), c, h->q, fns, adj.adjoints, chain, design);
   std::printf("adjoint: %d GMRES iterations; %d shape variables\n", adj.solve.iterations, shape.n_variables());
+  // Blade 1 alone (its own elasticity transpose from the same adjoint): the scale of each
+  // blade's share. The two blades' hub-moment shares nearly cancel (a 2-fold hover), so the
+  // complex-step check below measures errors against the larger of |cs| and one blade's share.
+  const grids::shape::ShapeParameterisation one(h->mesh, blade_shape(h->mesh, false));
+  const grids::shape::SurfaceToVolume chain1(h->mesh, one, dp);
+  const auto sg1 = rotor_shape_gradients(h->mesh, solver.linearisation(), c, h->q, fns, adj.adjoints, chain1, design);
+  for (std::size_t k = 0; k < fns.size(); ++k)
+    for (int v = 0; v < 3; ++v)
+      std::printf("%-4s d/dtwist:%d  both blades %+.10e  blade 1 %+.10e  ratio %.4f\n", fns[k].name.c_str(), v + 1,
+                  sg.gradient[k][static_cast<std::size_t>(v)], sg1.gradient[k][static_cast<std::size_t>(v)],
+                  sg.gradient[k][static_cast<std::size_t>(v)] / sg1.gradient[k][static_cast<std::size_t>(v)]);
 
   // Tangents first (one linear solve each), then the complex steps (~5000 iterations each).
   const std::vector<std::string> names = {"shape:twist:2", "shape:thickness:2:1", "shape:camber:3:2"};
@@ -137,7 +155,8 @@ TEST(RotorShapeAdjoint, SlowBladeShapeGradientsMatchComplexStepAndTangent) {
     const auto tan = rotor_shape_tangent(solver, h->mesh, c, h->q, fns, chain, design, v, &ts);
     EXPECT_TRUE(ts.converged);
     for (std::size_t k = 0; k < fns.size(); ++k)
-      expect_rel(tan[k], sg.gradient[k][static_cast<std::size_t>(v)], 1e-10, fns[k].name + "/" + name + " tan-adj");
+      expect_rel(tan[k], sg.gradient[k][static_cast<std::size_t>(v)], 1e-10, fns[k].name + "/" + name + " tan-adj",
+                 std::abs(sg1.gradient[k][static_cast<std::size_t>(v)]));
   }
   ComplexStepParams cp;
   cp.max_iterations = 8000;
@@ -152,7 +171,8 @@ TEST(RotorShapeAdjoint, SlowBladeShapeGradientsMatchComplexStepAndTangent) {
     EXPECT_TRUE(cs.converged);
     for (std::size_t k = 0; k < fns.size(); ++k) {
       EXPECT_NEAR(cs.values[k], adj.functions[k].value, 1e-12 * std::abs(adj.functions[k].value));
-      expect_rel(sg.gradient[k][static_cast<std::size_t>(v)], cs.derivative[k], 1e-8, fns[k].name + "/" + name + " adj-cs");
+      expect_rel(sg.gradient[k][static_cast<std::size_t>(v)], cs.derivative[k], 1e-8, fns[k].name + "/" + name + " adj-cs",
+                 std::abs(sg1.gradient[k][static_cast<std::size_t>(v)]));
     }
   }
   for (std::size_t k = 0; k < fns.size(); ++k) {
