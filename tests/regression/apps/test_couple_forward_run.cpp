@@ -128,6 +128,19 @@ TEST(CoupleForwardRun, SlowTinyForwardFlightFirstExchangeFillsTheAzimuthTable) {
     ASSERT_TRUE(s.forces.count(k)) << k;
     EXPECT_TRUE(std::isfinite(s.forces.at(k))) << k;
   }
+  // The third trim (exchange-2 Δf, from iteration 1's controls) has no solution that the CA
+  // reaches (its C_T peaks near 4.7e-3 against 6.69e-3, docs/verification.md): the trim driver
+  // stops at its best point (measured θ₀ 30.40°, CA C_T 4.30e-3, 15 periodic responses; the
+  // frozen-Jacobian trim before walked θ₀ to 60.9°) and the run says that the TRIM failed.
+  EXPECT_LT(std::stod(h[3][column(h[0], "theta0_deg")]), 35.0);
+  if (s.status != rmdo::RunStatus::converged) {
+    EXPECT_EQ(s.status, rmdo::RunStatus::failed);
+    ASSERT_TRUE(s.probes.count("trim_failed_iteration"));
+    EXPECT_EQ(s.probes.at("trim_failed_iteration"), 2.0);
+    EXPECT_GT(s.probes.at("trim_residual"), 1e-6);
+    EXPECT_EQ(std::stod(h[3][column(h[0], "trim_residual")]), s.probes.at("trim_residual"));
+    EXPECT_NE(r.output.find("the CA TRIM of iteration 2 failed"), std::string::npos) << r.output;
+  }
 }
 
 }  // namespace
