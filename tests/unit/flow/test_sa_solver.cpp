@@ -46,8 +46,8 @@ void converge(grids::BoxElements e, bool negative, int convection_order) {
   sa.negative = negative;
   sa.convection_order = convection_order;
   sa.viscous_scale = 0.3 / 2.0e4;  // Re = 2e4 per unit length
-  SaSolver solver(c.geom, c.mean, sa, SaSolverParams{}, grids::compute_wall_distance(c.mesh),
-                  Communicator::serial());
+  const Communicator comm = Communicator::serial();  // the solver keeps a reference: outlives it
+  SaSolver solver(c.geom, c.mean, sa, SaSolverParams{}, grids::compute_wall_distance(c.mesh), comm);
   solver.initialise_freestream();
   double r0 = 0.0, r = 0.0;
   int it = 0;
