@@ -192,16 +192,61 @@ void run_loose(const CoupleArgs& args, ExitStatus& status) {
   if (hover_cfd != nullptr)
     grid_history.emplace(dir / "grid_history.csv",
                          std::vector<std::string>{"CoupIt", "Deform_iters", "Deform_rel_residual", "min_volume_ratio"}, 0.0);
+  // Hover: the sliced blade force against the flow's wall integral (slicing_check.csv) and each
+  // station's load split into pressure and friction (airloads_friction.csv), every exchange.
+  std::optional<HistoryCsv> slicing_history;
+  std::ofstream friction_csv;
+  if (hover_cfd != nullptr) {
+    slicing_history.emplace(dir / "slicing_check.csv",
+                            std::vector<std::string>{"CoupIt", "Fx_sliced", "Fy_sliced", "Fz_sliced", "Fx_wall",
+                                                     "Fy_wall", "Fz_wall", "Fx_sliced_pressure", "Fz_sliced_pressure",
+                                                     "rel_diff"},
+                            0.0);
+    friction_csv.open(dir / "airloads_friction.csv");
+    friction_csv.precision(10);
+    friction_csv << "CoupIt,station,r_over_R,Fr_total,Fr_pressure,Fc_total,Fc_pressure,Fn_total,Fn_pressure,Mr_total,"
+                    "Mr_pressure\n";
+  }
+  double slicing_rel_diff = 0.0;
+  // Written when the solve is done, before the trim (a trim that fails or takes long leaves them).
+  auto record_hover_solve = [&](int k) {
+    const auto& d = hover_cfd->deformation_report();
+    grid_history->append({double(k), double(d.iterations), d.relative_residual(),
+                          hover_cfd->min_volume_ratio()});
+    std::cout << "exchange " << k << ": grid deformation " << d.iterations
+              << " elasticity iterations (relative residual " << d.relative_residual() << "), min volume ratio "
+              << hover_cfd->min_volume_ratio() << "\n";
+    const auto& c = hover_cfd->slicing_check();
+    double diff = 0.0, norm = 0.0;
+    for (std::size_t a = 0; a < 3; ++a) {
+      diff += (c.sliced_force[a] - c.wall_force[a]) * (c.sliced_force[a] - c.wall_force[a]);
+      norm += c.wall_force[a] * c.wall_force[a];
+    }
+    slicing_rel_diff = norm > 0.0 ? std::sqrt(diff / norm) : std::sqrt(diff);
+    slicing_history->append({double(k), c.sliced_force[0], c.sliced_force[1], c.sliced_force[2],
+                             c.wall_force[0], c.wall_force[1], c.wall_force[2], c.sliced_pressure_force[0],
+                             c.sliced_pressure_force[2], slicing_rel_diff});
+    std::cout << "exchange " << k << ": sliced blade force Fz " << c.sliced_force[2]
+              << " (pressure alone " << c.sliced_pressure_force[2] << "), the flow's wall force Fz "
+              << c.wall_force[2] << ": relative difference |F_sliced - F_wall|/|F_wall| " << slicing_rel_diff
+              << "\n";
+    const auto& blades = hover_cfd->blade_airloads().blades;
+    for (std::size_t j = 0; j < c.pressure_airloads.size(); ++j) {
+      std::array<double, 4> total{};  // blade average, as f_CFD
+      for (const auto& bl : blades) {
+        for (std::size_t q = 0; q < 3; ++q) total[q] += bl[j].force[q] / blades.size();
+        total[3] += bl[j].moment[0] / blades.size();
+      }
+      const auto& p = c.pressure_airloads[j];
+      friction_csv << k << "," << j << "," << rotor.aero.stations[j].r_over_R << "," << total[0] << ","
+                   << p.force[0] << "," << total[1] << "," << p.force[1] << "," << total[2] << "," << p.force[2]
+                   << "," << total[3] << "," << p.moment[0] << "\n";
+    }
+    friction_csv.flush();
+    std::cout.flush();
+  };
   std::vector<rc::CouplingIteration> iterations;
   auto on_iteration = [&](const rc::CouplingIteration& it) {
-    if (hover_cfd != nullptr && it.iteration >= 1) {
-      const auto& d = hover_cfd->deformation_report();
-      grid_history->append({double(it.iteration), double(d.iterations), d.relative_residual(),
-                            hover_cfd->min_volume_ratio()});
-      std::cout << "exchange " << it.iteration << ": grid deformation " << d.iterations
-                << " elasticity iterations (relative residual " << d.relative_residual() << "), min volume ratio "
-                << hover_cfd->min_volume_ratio() << "\n";
-    }
     const double ct = it.iteration == 0 ? it.ca.ct : it.cfd.ct;
     const double cp = it.iteration == 0 ? it.ca.cp : it.cfd.cp;
     const double fm = it.iteration == 0 ? it.ca.fm : it.cfd.fm;
@@ -230,6 +275,7 @@ void run_loose(const CoupleArgs& args, ExitStatus& status) {
     for (const char* c : {"Fr", "Fc", "Fn", "Mr", "Mc", "Mn"}) exchange_csv << "," << c << "_" << who;
   exchange_csv << "\n";
   auto on_airloads = [&](int k, const rc::AirloadTable& f_cfd, const rc::AirloadTable& f_ll) {
+    if (hover_cfd != nullptr) record_hover_solve(k);
     double n_cfd = 0.0, n_ll = 0.0, m_cfd = 0.0, m_ll = 0.0;
     const double r_m = rotor.aero.radius;
     for (int p = 0; p < f_cfd.n_psi; ++p)
@@ -268,6 +314,7 @@ void run_loose(const CoupleArgs& args, ExitStatus& status) {
   history.close();
   flow_history.close();
   if (grid_history) grid_history->close();
+  if (slicing_history) slicing_history->close();
 
   // --- outputs ---
   const auto& stations = rotor.aero.stations;
@@ -329,6 +376,7 @@ void run_loose(const CoupleArgs& args, ExitStatus& status) {
   if (hover_cfd != nullptr) {  // the last exchange's grid deformation
     summary.probes["deformation_iterations"] = hover_cfd->deformation_report().iterations;
     summary.probes["min_volume_ratio"] = hover_cfd->min_volume_ratio();
+    summary.probes["slicing_force_rel_diff"] = slicing_rel_diff;
   }
   summary.residual.final = res.last_cfd.residual_drop;
   summary.time_steps = 0;

@@ -67,6 +67,22 @@ struct BladeAirloads {
   std::vector<std::vector<SectionLoads<double>>> blades;  ///< [blade][station]
 };
 
+/// The slicing against the flow's own wall integral, of the last solve (flow units, rotating
+/// frame = grid axes): Σ_b Σ_k Δr_k F_k turned from the section frames to the grid axes, and
+/// the flow's Σ_i (Δp_i I − τ_i) S_i over the blade walls at the same state (flow::forces.hpp).
+/// They agree to round-off on triangulated blades (docs/theory.md C.40–C.42): a check that the
+/// strips tile the deformed blades and that the viscous traction is the flow's. `pressure_*`:
+/// the same sums with the pressure traction alone (the Euler path; equal to the totals in
+/// inviscid runs), so total − pressure is the friction the slicing carries.
+struct SlicingCheck {
+  std::array<double, 3> sliced_force{};
+  std::array<double, 3> sliced_pressure_force{};
+  std::array<double, 3> wall_force{};
+  /// Blade average of the pressure-only sectional loads (SI, section frames), per station:
+  /// with blade_airloads() it splits each station's load into pressure and friction.
+  std::vector<SectionLoads<double>> pressure_airloads;
+};
+
 class HoverCfd final : public CfdAirloads {
  public:
   /// Serial (one rank). `mesh`: the reference rotor grid (boundary codes applied); `geometry`
@@ -88,6 +104,8 @@ class HoverCfd final : public CfdAirloads {
   const std::vector<double>& held_limiter() const { return held_limiter_; }
   /// Elasticity iterations and whether it converged, of the last grid deformation.
   const grids::deformation::SolveReport& deformation_report() const { return deformation_; }
+  /// Sliced against integrated blade force of the last solve (above).
+  const SlicingCheck& slicing_check() const { return check_; }
   /// min over cells of V_deformed / V_reference of the last grid deformation (1 before a solve).
   double min_volume_ratio() const { return min_volume_ratio_; }
 
@@ -111,6 +129,7 @@ class HoverCfd final : public CfdAirloads {
   BladeAirloads last_;
   grids::deformation::SolveReport deformation_;
   double min_volume_ratio_ = 1.0;
+  SlicingCheck check_;
 };
 
 }  // namespace rmdo::coupling
