@@ -352,14 +352,15 @@ void declare_adjoint_keys(ConfigSchema& schema) {
 void declare_shape_keys(ConfigSchema& schema) {
   auto s = schema.section("shape",
                           "Shape design variables of `rotormdo adjoint` (grids/shape/README.md): section parameters "
-                          "(twist, thickness and camber bumps) or a free-form deformation box on one wall patch.");
+                          "(twist, thickness and camber bumps, optional chord and sweep) or a free-form deformation box on one "
+                          "wall patch.");
   s.choice("type", "none", {"none", "section", "ffd"},
            "none: no shape gradients; section: twist at K span stations and K x M Hicks-Henne thickness and camber "
            "bumps; ffd: Bernstein lattice control-point displacements");
   s.string("patch", "airfoil", "The wall patch whose surface the design variables move");
   s.string("variables", "all",
            "Gradients to report: 'all' or a comma-separated list of names such as shape:twist:1, "
-           "shape:thickness:1:2, shape:camber:1:3, shape:ffd:1:0:1:z");
+           "shape:thickness:1:2, shape:camber:1:3, shape:chord:1, shape:sweep:1, shape:ffd:1:0:1:z");
   s.real_array("origin", {0.25, 0.0, 0.0}, "section: a point of the pitch (twist) axis").size(3).units("grid");
   s.real_array("span_direction", {0.0, 1.0, 0.0}, "section: pitch-axis direction; twist is right-handed about it")
       .size(3);
@@ -372,6 +373,12 @@ void declare_shape_keys(ConfigSchema& schema) {
   s.boolean("twist", true, "section: twist (degrees, nose up positive) at each station is a variable");
   s.boolean("thickness", true, "section: thickness bumps (chords) are variables");
   s.boolean("camber", true, "section: camber bumps (chords) are variables");
+  s.boolean("chord", false,
+            "section: chord scale at each station is a variable (shape:chord:k, fraction: the section scaled by 1 + "
+            "D about the pitch axis, thickness alike)");
+  s.boolean("sweep", false,
+            "section: sweep at each station is a variable (shape:sweep:k, grid units: the section shifted along "
+            "chord_direction)");
   s.real_array("ffd_origin", {0.0, 0.0, 0.0}, "ffd: lowest corner of the axis-aligned box").size(3).units("grid");
   s.real_array("ffd_extent", {1.0, 1.0, 1.0}, "ffd: box lengths along x, y, z").size(3).units("grid");
   s.real_array("ffd_degree", {2.0, 1.0, 2.0}, "ffd: Bernstein degrees along x, y, z (integers)").size(3);

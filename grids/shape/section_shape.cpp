@@ -125,6 +125,10 @@ std::vector<std::string> SectionShape::names() const {
       for (int m = 0; m < params_.n_bumps; ++m)
         out.push_back("shape:" + std::string(family) + ":" + std::to_string(k + 1) + ":" + std::to_string(m + 1));
   }
+  if (params_.chord)
+    for (int k = 0; k < n_stations(); ++k) out.push_back("shape:chord:" + std::to_string(k + 1));
+  if (params_.sweep)
+    for (int k = 0; k < n_stations(); ++k) out.push_back("shape:sweep:" + std::to_string(k + 1));
   return out;
 }
 

@@ -31,6 +31,8 @@ std::optional<ShapeSpec> read_shape_spec(const Config& cfg) {
   s.section.twist = cfg.get<bool>("shape.twist");
   s.section.thickness = cfg.get<bool>("shape.thickness");
   s.section.camber = cfg.get<bool>("shape.camber");
+  s.section.chord = cfg.get<bool>("shape.chord");
+  s.section.sweep = cfg.get<bool>("shape.sweep");
   s.ffd.origin = point(cfg, "shape.ffd_origin");
   s.ffd.extent = point(cfg, "shape.ffd_extent");
   const auto deg = cfg.get<std::vector<double>>("shape.ffd_degree");
