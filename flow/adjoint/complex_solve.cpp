@@ -20,7 +20,8 @@ using C = std::complex<double>;
 template <class Residual, class Coefficients>
 ComplexStepResult drive_complex_solve(const OutputContext& ctx, std::span<const double> q,
                                       const std::vector<OutputFunction>& functions, const ComplexStepParams& params,
-                                      Residual&& residual, Coefficients&& coefficients) {
+                                      const ActiveFreestream<C>& fs, Residual&& residual,
+                                      Coefficients&& coefficients) {
   const FlowGeometry& g = *ctx.geometry;
   const auto n = static_cast<std::size_t>(n_eq * g.n_nodes);
   const PointImplicitOperator pre(g, ctx.residual, q, params.preconditioner);
@@ -37,7 +38,8 @@ ComplexStepResult drive_complex_solve(const OutputContext& ctx, std::span<const 
   }
   const std::array<C, 6> c = coefficients(ws.prim);
   for (const auto& f : functions) {
-    const C v = evaluate_output(f, c);
+    const C v = evaluate_output(f, c) +
+                probe_terms_value<C>(f, std::span<const Prim<C>>(ws.prim), ctx.residual.gas, fs);
     out.values.push_back(v.real());
     out.derivative.push_back(v.imag() / params.step);
   }
@@ -87,7 +89,7 @@ ComplexStepResult complex_step_derivatives(const OutputContext& ctx, std::span<c
     fs.mach = C(ctx.residual.freestream.mach, h);
   }
   return drive_complex_solve(
-      ctx, q, functions, params,
+      ctx, q, functions, params, fs,
       [&](std::span<const C> qc, std::span<C> rc, ResidualWorkspace<C>& ws) {
         compute_residual<C>(g, ctx.residual, qc, rc, ws);
         add_complex_freestream_change(g, ctx.residual, fs, ws.prim, rc);
@@ -107,7 +109,7 @@ ComplexStepResult complex_step_coordinate_derivatives(const OutputContext& ctx, 
   const auto ag = build_active_geometry<C>(mesh, g, x);
   const auto fs = ActiveFreestream<C>::from(ctx.residual.freestream);
   return drive_complex_solve(
-      ctx, q, functions, params,
+      ctx, q, functions, params, fs,
       [&](std::span<const C> qc, std::span<C> rc, ResidualWorkspace<C>& ws) {
         compute_residual<C, C>(ag, ctx.residual, qc, rc, ws);
       },

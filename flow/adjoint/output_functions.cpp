@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <utility>
 
 #include "core/dual.hpp"
 #include "core/errors.hpp"
@@ -15,7 +17,82 @@ std::string lower(std::string s) {
   return s;
 }
 
+/// The global values P of f's probe terms (in term order; the owner's value, summed over the
+/// ranks) and, with `variable`, their derivatives dP/dv at fixed Q.
+struct ProbeValues {
+  std::vector<double> value, derivative;
+};
+
+ProbeValues probe_values(const OutputFunction& f, const OutputContext& ctx, std::span<const Prim<double>> w,
+                         std::optional<FreestreamVariable> variable) {
+  using D1 = Dual<1>;
+  auto fs = ActiveFreestream<D1>::from(ctx.residual.freestream);
+  if (variable == FreestreamVariable::alpha_deg) fs.alpha_deg = D1::variable(ctx.residual.freestream.alpha_deg, 0);
+  if (variable == FreestreamVariable::mach) fs.mach = D1::variable(ctx.residual.freestream.mach, 0);
+  ProbeValues out;
+  for (const auto& t : f.terms) {
+    if (!t.probe) continue;
+    D1 v(0.0);
+    if (t.probe->node >= 0) {
+      const auto& wi = w[static_cast<std::size_t>(t.probe->node)];
+      const Prim<D1> wd{D1(wi.rho), {D1(wi.u[0]), D1(wi.u[1]), D1(wi.u[2])}, D1(wi.p)};
+      v = probe_quantity_value(wd, t.probe->quantity, ctx.residual.gas, fs);
+    }
+    out.value.push_back(v.value());
+    out.derivative.push_back(v.deriv(0));
+  }
+  if (ctx.comm != nullptr && ctx.comm->size() > 1) {
+    ctx.comm->all_reduce_sum(std::span<double>(out.value));
+    ctx.comm->all_reduce_sum(std::span<double>(out.derivative));
+  }
+  return out;
+}
+
+/// d/dP of w (P − P*)^p at P (Dual<1>, the same expression as the value).
+double term_slope(const OutputTerm& t, double p) {
+  const Dual<1> d = Dual<1>::variable(p, 0) - t.target;
+  return (t.weight * (t.power == 1.0 ? d : rmdo::pow(d, t.power))).deriv(0);
+}
+
+double term_value(const OutputTerm& t, double p) {
+  const double d = p - t.target;
+  return t.weight * (t.power == 1.0 ? d : std::pow(d, t.power));
+}
+
 }  // namespace
+
+ProbeQuantity probe_quantity_from_name(const std::string& name, const std::string& where) {
+  static const std::pair<const char*, ProbeQuantity> names[] = {
+      {"pressure", ProbeQuantity::pressure},       {"cp", ProbeQuantity::cp},
+      {"density", ProbeQuantity::density},         {"mach", ProbeQuantity::mach},
+      {"temperature", ProbeQuantity::temperature}, {"velocity_x", ProbeQuantity::velocity_x},
+      {"velocity_y", ProbeQuantity::velocity_y},   {"velocity_z", ProbeQuantity::velocity_z}};
+  for (const auto& [n, q] : names)
+    if (name == n) return q;
+  RMDO_THROW(InputError, where << ": probe quantity '" << name
+                               << "' cannot be an adjoint output function (the adjoint differentiates pressure, cp, "
+                                  "density, mach, temperature and velocity_x|y|z probes; nut and the skin friction "
+                                  "cf_x|y|z are not linearised as probes)");
+}
+
+bool has_probe_terms(const std::vector<OutputFunction>& functions) {
+  for (const auto& f : functions)
+    for (const auto& t : f.terms)
+      if (t.probe) return true;
+  return false;
+}
+
+void resolve_probe_node(ProbeTarget& probe, Index global_node, std::span<const Index> l2g, Index n_owned,
+                        const Communicator* comm) {
+  probe.node = -1;
+  for (Index i = 0; i < n_owned; ++i)
+    if ((l2g.empty() ? i : l2g[static_cast<std::size_t>(i)]) == global_node) probe.node = i;
+  const std::int64_t owners = comm != nullptr ? comm->all_reduce_sum(std::int64_t{probe.node >= 0 ? 1 : 0})
+                                              : std::int64_t{probe.node >= 0 ? 1 : 0};
+  RMDO_CHECK(owners == 1, InputError,
+             "probe '" << probe.name << "': global node " << global_node << " is owned by " << owners
+                       << " ranks (expected one)");
+}
 
 std::vector<Prim<double>> primitives(const FlowGeometry& g, std::span<const double> q, const GasModel& gas) {
   std::vector<Prim<double>> w(static_cast<std::size_t>(g.n_nodes));
@@ -66,7 +143,12 @@ double evaluate_output(const OutputFunction& f, const OutputContext& ctx, std::s
   const auto w = primitives(*ctx.geometry, q, ctx.residual.gas);
   const auto c = detail::loads_to_coefficients(global_wall_loads(ctx, w),
                                                ActiveFreestream<double>::from(ctx.residual.freestream), ctx.forces);
-  return evaluate_output(f, c);
+  double v = evaluate_output(f, c);
+  const auto pv = probe_values(f, ctx, w, std::nullopt);
+  std::size_t k = 0;
+  for (const auto& t : f.terms)
+    if (t.probe) v += term_value(t, pv.value[k++]);
+  return v;
 }
 
 void output_state_gradient(const OutputFunction& f, const OutputContext& ctx, std::span<const double> q,
@@ -104,6 +186,20 @@ void output_state_gradient(const OutputFunction& f, const OutputContext& ctx, st
     for (int k = 0; k < 6; ++k)
       for (int m = 0; m < n_eq; ++m) dfdq[n_eq * b.node + m] += df_dloads[k] * l[k].deriv(m);
   }
+  // Probe terms: d/dP (w (P − P*)^p) at the global P times dP/dQ at the owner's node.
+  const auto pv = probe_values(f, ctx, w, std::nullopt);
+  std::size_t k = 0;
+  for (const auto& t : f.terms) {
+    if (!t.probe) continue;
+    const double slope = term_slope(t, pv.value[k++]);
+    const Index i = t.probe->node;
+    if (i < 0) continue;
+    Cons<D5> qi;
+    for (int m = 0; m < n_eq; ++m) qi[m] = D5::variable(q[n_eq * i + m], m);
+    const auto pd = probe_quantity_value(to_primitive(qi, gas), t.probe->quantity, gas,
+                                         ActiveFreestream<D5>{D5(fs.mach), D5(fs.alpha_deg), fs.beta_deg});
+    for (int m = 0; m < n_eq; ++m) dfdq[n_eq * i + m] += slope * pd.deriv(m);
+  }
 }
 
 double output_freestream_partial(const OutputFunction& f, const OutputContext& ctx, std::span<const double> q,
@@ -122,7 +218,15 @@ double output_freestream_partial(const OutputFunction& f, const OutputContext& c
     fs.mach = D1::variable(ctx.residual.freestream.mach, 0);
   }
   const auto c = detail::loads_to_coefficients(ld, fs, ctx.forces);
-  return evaluate_output(f, c).deriv(0);
+  double d = evaluate_output(f, c).deriv(0);
+  const auto pv = probe_values(f, ctx, w, v);
+  std::size_t k = 0;
+  for (const auto& t : f.terms) {
+    if (!t.probe) continue;
+    d += term_slope(t, pv.value[k]) * pv.derivative[k];
+    ++k;
+  }
+  return d;
 }
 
 }  // namespace rmdo::flow::adjoint

@@ -3,8 +3,13 @@
 /// coefficients of flow/forces.hpp (Eqs. F.20–F.22) written as templates on Scalar so that the
 /// state, the Mach number and the angle of attack can all be active, and composites
 ///   f = Σ_k w_k (C_k − C_k*)^{p_k}
-/// of them. ∂f/∂Q comes from Dual<5> per wall face, ∂f/∂α and ∂f/∂M∞ from Dual<1>.
+/// of them, whose terms may also be point probes P of [[output.probe]] (a node quantity at the
+/// grid node nearest to the probe's location, flow/flow_outputs.hpp): f = Σ w (C − C*)^p +
+/// Σ w (P − P*)^p (docs/theory.md, Eq. A.47). ∂f/∂Q comes from Dual<5> per wall face (and at
+/// each probe node), ∂f/∂α and ∂f/∂M∞ from Dual<1>. A probe takes a grid node, not an
+/// interpolation, so its value does not depend on the coordinates (∂P/∂X = 0).
 #include <array>
+#include <optional>
 #include <numbers>
 #include <span>
 #include <string>
@@ -28,12 +33,31 @@ Coefficient coefficient_from_name(const std::string& name, const std::string& wh
 /// The lower-case name of a coefficient ("cm" is reported as "cmy").
 std::string coefficient_name(Coefficient c);
 
-/// One term w (C − C*)^p of a composite.
+/// The probe quantities an output function may use: the node quantities of flow_outputs.hpp
+/// that depend on the state (and the free stream) alone. nut and the skin friction cf_x|y|z
+/// are not among them (probe_quantity_from_name refuses them).
+enum class ProbeQuantity { pressure, cp, density, mach, temperature, velocity_x, velocity_y, velocity_z };
+/// The [[output.probe]] quantity name; InputError naming `where` for nut, cf_x|y|z or an
+/// unknown name.
+ProbeQuantity probe_quantity_from_name(const std::string& name, const std::string& where);
+
+/// A probe P of an output term: the [[output.probe]] entry `name`, its quantity, and the
+/// local index of the grid node it samples on the rank that owns that node (−1 on the others,
+/// or until resolve_probe_nodes has run).
+struct ProbeTarget {
+  std::string name;
+  ProbeQuantity quantity = ProbeQuantity::cp;
+  Index node = -1;
+};
+
+/// One term w (C − C*)^p of a composite, or w (P − P*)^p when `probe` is set (then
+/// `coefficient` is not used).
 struct OutputTerm {
   Coefficient coefficient = Coefficient::cl;
   double weight = 1.0;
   double target = 0.0;
   double power = 1.0;  ///< a positive integer for a target that C may cross (C − C* < 0)
+  std::optional<ProbeTarget> probe;
 };
 
 /// f = Σ terms; a plain coefficient is one term with weight 1, target 0, power 1.
@@ -71,6 +95,29 @@ struct ActiveFreestream {
     return w;
   }
 };
+
+/// The node quantity q of flow_outputs.hpp's node_quantity with the state and the free stream
+/// possibly active (the same operations, so the double value is identical): cp = (p − p∞)/q∞
+/// with p∞ = 1/γ and q∞ = ½ M∞² (FUN3D's scaling), T = γ p/ρ, Mach |u|/a.
+template <class Scalar>
+Scalar probe_quantity_value(const Prim<Scalar>& w, ProbeQuantity q, const GasModel& gas,
+                            const ActiveFreestream<Scalar>& fs) {
+  switch (q) {
+    case ProbeQuantity::pressure: return w.p;
+    case ProbeQuantity::density: return w.rho;
+    case ProbeQuantity::cp: {
+      const Scalar qinf = 0.5 * fs.mach * fs.mach;
+      return (w.p - 1.0 / gas.gamma) / qinf;
+    }
+    case ProbeQuantity::temperature: return gas.gamma * w.p / w.rho;
+    case ProbeQuantity::mach:
+      return rmdo::sqrt(dot3(w.u, w.u)) / sound_speed(w, gas);
+    case ProbeQuantity::velocity_x: return w.u[0];
+    case ProbeQuantity::velocity_y: return w.u[1];
+    case ProbeQuantity::velocity_z: return w.u[2];
+  }
+  return w.p;
+}
 
 namespace detail {
 
@@ -138,16 +185,36 @@ std::array<Scalar, 6> force_coefficients(const Geo& g, std::span<const Prim<Scal
   return detail::loads_to_coefficients(wall_loads<Scalar, Geo>(g, prim, gas, fp), fs, fp);
 }
 
-/// f(C) = Σ w (C − C*)^p.
+/// The coefficient terms of f: Σ w (C − C*)^p over the terms without a probe (the probe terms
+/// are added by probe_terms_value; they do not depend on the coordinates).
 template <class Scalar>
 Scalar evaluate_output(const OutputFunction& f, const std::array<Scalar, 6>& c) {
   Scalar sum(0.0);
   for (const auto& t : f.terms) {
+    if (t.probe) continue;
     const Scalar d = c[static_cast<int>(t.coefficient)] - t.target;
     sum += t.weight * (t.power == 1.0 ? d : rmdo::pow(d, t.power));
   }
   return sum;
 }
+
+/// The probe terms of f, Σ w (P − P*)^p, on one rank (every probe node local): `prim` the
+/// node primitives, the free stream possibly active (the complex step of the whole solve).
+template <class Scalar>
+Scalar probe_terms_value(const OutputFunction& f, std::span<const Prim<Scalar>> prim, const GasModel& gas,
+                         const ActiveFreestream<Scalar>& fs) {
+  Scalar sum(0.0);
+  for (const auto& t : f.terms) {
+    if (!t.probe) continue;
+    const Scalar d = probe_quantity_value(prim[static_cast<std::size_t>(t.probe->node)], t.probe->quantity, gas, fs) -
+                     t.target;
+    sum += t.weight * (t.power == 1.0 ? d : rmdo::pow(d, t.power));
+  }
+  return sum;
+}
+
+/// True when some term of some function is a probe.
+bool has_probe_terms(const std::vector<OutputFunction>& functions);
 
 /// Everything an output function needs to be evaluated and differentiated.
 struct OutputContext {
@@ -167,6 +234,13 @@ std::vector<Prim<double>> primitives(const FlowGeometry& g, std::span<const doub
 /// The loads of every rank's wall faces, summed over ctx.comm (doubles: the state is passive in
 /// all their uses; the rotor functions share them).
 std::array<double, 6> global_wall_loads(const OutputContext& ctx, std::span<const Prim<double>> w);
+
+/// Sets every probe term's ProbeTarget::node: `global_node` is the global id of the node the
+/// probe samples (flow::evaluate_probes picks it), `local_to_global` the global id of each
+/// local node (the identity when empty); the node is set on the rank that owns it (local
+/// index < n_owned), −1 elsewhere. InputError when no rank owns it.
+void resolve_probe_node(ProbeTarget& probe, Index global_node, std::span<const Index> local_to_global, Index n_owned,
+                        const Communicator* comm);
 
 /// f at the conservative state q (5 per node).
 double evaluate_output(const OutputFunction& f, const OutputContext& ctx, std::span<const double> q);
