@@ -40,6 +40,8 @@
 #include "flow/boundary_specs.hpp"
 #include "flow/distributed_flow_grid.hpp"
 #include "flow/flow_case.hpp"
+#include "flow/flow_outputs.hpp"
+#include "flow/flow_restart.hpp"
 #include "flow/steady_solver.hpp"
 #include "grids/edges.hpp"
 #include "grids/halo.hpp"
@@ -47,6 +49,7 @@
 #include "grids/shape/shape_case.hpp"
 #include "grids/shape/surface_to_volume.hpp"
 #include "grids/wall_distance.hpp"
+#include "flow/turbulence/sa_restart.hpp"
 
 namespace rmdo::apps {
 namespace {
@@ -122,6 +125,28 @@ std::vector<adj::OutputFunction> read_functions(const Config& cfg) {
   return read_adjoint_functions<adj::OutputFunction>(cfg, adj::coefficient_from_name, "", "");
 }
 
+/// The probe terms of `functions` against the case's [[output.probe]] entries: their quantity
+/// (InputError for one the adjoint does not differentiate) and the grid node each samples (the
+/// node `rotormdo flow` samples: flow::evaluate_probes), on the rank that owns it.
+void resolve_probe_terms(const Config& cfg, const flow::FlowCase& c, std::vector<adj::OutputFunction>& functions,
+                         const flow::DistributedFlowGrid& grid, std::span<const double> q, const Communicator& comm) {
+  for (auto& f : functions)
+    for (auto& t : f.terms) {
+      if (!t.probe) continue;
+      const std::string where =
+          cfg.source_name() + ": [[adjoint.function]] '" + f.name + "' probe = '" + t.probe->name + "'";
+      const auto it = std::find_if(c.output.probes.begin(), c.output.probes.end(),
+                                   [&](const ProbeSpec& p) { return p.name == t.probe->name; });
+      RMDO_CHECK(it != c.output.probes.end(), InputError,
+                 where << ": no [[output.probe]] of that name (" << c.output.probes.size()
+                       << " declared); declare it with name, quantity and location");
+      t.probe->quantity = adj::probe_quantity_from_name(it->quantity, where);
+      const auto found = flow::evaluate_probes(grid.geometry, grid.dm.local_to_global, q, c.residual.gas,
+                                               c.residual.freestream, {*it}, comm);
+      adj::resolve_probe_node(*t.probe, found.front().node, grid.dm.local_to_global, grid.dm.n_owned, &comm);
+    }
+}
+
 /// InputError, naming the case file and key, for what the adjoint does not linearise.
 void check_case_supported(const Config& cfg, const flow::FlowCase& c, const Communicator& comm) {
   RMDO_CHECK(!c.residual.viscous.enabled || comm.size() == 1 || cfg.get<std::string>("shape.type") == "none", InputError,
@@ -168,8 +193,12 @@ void run_adjoint(const AdjointArgs& args, ExitStatus& status) {
     run_rotor_adjoint(cfg, c, command_line(args), args.case_file, status);
     return;
   }
-  const auto functions = read_functions(cfg);
+  auto functions = read_functions(cfg);
   const bool viscous = c.residual.viscous.enabled;  // laminar and RANS-SA: partitioned too
+  RMDO_CHECK(!viscous || !adj::has_probe_terms(functions), InputError,
+             cfg.source_name() << ": [[adjoint.function]] coefficient = 'probe': probe terms are differentiated on "
+                                  "steady Euler cases ([viscous] off); the laminar and RANS-SA adjoints take the force "
+                                  "coefficients only");
   const bool rans = c.turbulence.has_value();
   const auto shape_spec = grids::shape::read_shape_spec(cfg);
 
@@ -235,7 +264,46 @@ void run_adjoint(const AdjointArgs& args, ExitStatus& status) {
     sa->initialise_freestream();
     solver.attach_turbulence(*sa);
   }
+  // [restart] read: continue from a flow run's restart (docs/user-guide.md, "Adjoint"): the
+  // state (and nu_tilde) and the solver's counters, so the primal only continues to its
+  // convergence test and the Newton polish; the grid is checked by the reader (global node
+  // count), the physics by the first residual below.
+  std::optional<flow::SolverProgress> restarted;
+  if (!c.restart.read.empty()) {
+    flow::FlowRestart r;
+    try {
+      r = flow::read_flow_restart(c.restart.read, comm, grid.dm);  // the grid: its global node count
+    } catch (const IoError& e) {
+      RMDO_THROW(InputError, cfg.where("restart.read") << ": " << e.what());
+    }
+    RMDO_CHECK(r.state.size() == solver.state().size(), InputError,
+               cfg.where("restart.read") << ": " << c.restart.read.string() << " holds " << r.state.size() / flow::n_eq
+                                         << " local nodes, the grid " << solver.state().size() / flow::n_eq);
+    solver.state() = std::move(r.state);
+    solver.set_progress(r.progress);
+    if (sa) {
+      flow::RestartParams sa_fields;
+      flow::attach_sa_restart_fields(sa_fields, *sa);
+      sa_fields.load_extra_fields(r.extra);
+    }
+    restarted = r.progress;
+    if (root)
+      std::cout << "restart: " << c.restart.read.string() << " (iteration " << r.progress.iteration
+                << ", |R| " << r.progress.last_residual << ")\n";
+  }
   const auto primal = solver.solve([&](const flow::IterationRecord& r) {
+    // A restart of this case's grid and physics solves its equations as well as when it was
+    // written: no accepted iteration raises |R|_2 three orders, so a first residual 1000x the
+    // restart's last one means the file was written for another case (Mach, incidence, gas,
+    // viscosity, boundary conditions, or another grid of the same node count).
+    if (restarted && r.iteration == restarted->iteration + 1)
+      RMDO_CHECK(r.residual_l2 <= 1e3 * restarted->last_residual, InputError,
+                 cfg.where("restart.read")
+                     << ": " << c.restart.read.string() << " does not solve this case's equations: |R|_2 = "
+                     << r.residual_l2 << " at its state under this case's physics, " << restarted->last_residual
+                     << " when it was written (iteration " << restarted->iteration
+                     << "); it was written for another case (free stream, gas, viscosity, boundary conditions or "
+                        "grid): restart from a flow run of this case or leave [restart] read out");
     summary.residual.record(r.residual_rms[0]);  // initial, maximum, final
     summary.iterations = r.iteration;
     std::vector<double> row = {static_cast<double>(r.iteration), log10_or_floor(r.residual_rms[0])};
@@ -293,6 +361,7 @@ void run_adjoint(const AdjointArgs& args, ExitStatus& status) {
                                     "converged, as the adjoint needs)"
                                   : "")
               << "\n";
+  resolve_probe_terms(cfg, c, functions, grid, q, comm);
   // Adjoint: one right-hand side per function, solved together.
   const adj::OutputContext ctx{&geometry, c.residual, c.forces, &comm, &grid.dm};
   const std::vector<adj::FreestreamVariable> vars = {adj::FreestreamVariable::alpha_deg,
@@ -367,6 +436,11 @@ void run_adjoint(const AdjointArgs& args, ExitStatus& status) {
     extra["equations"] = rans ? "rans-sa" : "laminar";
     extra["unknowns_per_node"] = rans ? 6 : 5;
   }
+  if (restarted)
+    extra["restart"] = {{"file", c.restart.read.string()},
+                        {"iteration", restarted->iteration},
+                        {"primal_iterations", primal.iterations - restarted->iteration}};
+  extra["primal_iterations"] = primal.iterations - (restarted ? restarted->iteration : 0);
   extra["iterations"] = res.solve.iterations;
   extra["converged"] = res.solve.converged;
   extra["history_file"] = "adjoint_history.csv";

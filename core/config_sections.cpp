@@ -325,10 +325,15 @@ void declare_adjoint_keys(ConfigSchema& schema) {
                          "One term w (C - C*)^p of an output function; entries with the same name are summed");
   f.string("name", required_key, "Function name (the key of its value and gradient in summary.json)")
       .pattern("[A-Za-z][A-Za-z0-9_]*", "a letter followed by letters, digits or '_'");
-  f.choice("coefficient", required_key, {"cl", "cd", "cy", "cm", "cmx", "cmy", "cmz", "ct", "cq", "cp", "fm", "fm2"},
+  f.choice("coefficient", required_key,
+           {"cl", "cd", "cy", "cm", "cmx", "cmy", "cmz", "ct", "cq", "cp", "fm", "fm2", "probe"},
            "Coefficient C of the term (CM is the pitching moment about [reference] moment_center). A [motion] type = "
            "'rotating-frame' case takes the rotor coefficients ct, cq, cp, fm, fm2 = CT^3/(2 CP^2), cmx, cmy (hub "
-           "moments, DESIGN 5); the others the force coefficients cl, cd, cy, cm (= cmy), cmx, cmz (body axes)");
+           "moments, DESIGN 5); the others the force coefficients cl, cd, cy, cm (= cmy), cmx, cmz (body axes), or "
+           "'probe': the value P of the [[output.probe]] named by `probe` (steady Euler cases)");
+  f.string("probe", optional_key,
+           "With coefficient = 'probe': the name of the [[output.probe]] whose value P is the term's quantity "
+           "(pressure, cp, density, mach, temperature, velocity_x|y|z)");
   f.real("weight", 1.0, "Weight w of the term");
   f.real("target", 0.0, "Target C* of the term");
   f.real("power", 1.0, "Exponent p of the term (an integer when C may cross C*)").greater_than(0.0);
