@@ -145,6 +145,10 @@ void declare_solver_keys(ConfigSchema& schema) {
             "application)")
       .range(0, 1000);
   s.real("linear_tolerance", 0.1, "Relative tolerance of those first-order GMRES solves").range(1e-14, 1.0);
+  s.choice("ilu_precision", "double", {"double", "single"},
+           "Storage of the ILU(0) factors (preconditioner = ilu0): double, or single (float factors, built and "
+           "applied with double accumulation: half their memory traffic; the converged solution is unchanged, the "
+           "iteration counts may differ)");
   s.integer("newton_preconditioner_sweeps", 4, "Point-implicit sweeps per GMRES preconditioner application")
       .range(1, 1000);
   s.integer("newton_jacobian_refresh", 1,

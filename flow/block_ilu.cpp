@@ -14,36 +14,39 @@ namespace {
 // an exact zero of the 5×5 block, hence the same values.
 template <int N>
 using Blk = std::array<double, N * N>;
+/// A block of the stored factors: double, or float with `[solver] ilu_precision = "single"`.
+template <int N, class T>
+using StoredBlk = std::array<T, N * N>;
 
-template <int N>
-Blk<N> multiply(const Blk<N>& a, const Blk<N>& b) {
+template <int N, class T = double>
+Blk<N> multiply(const Blk<N>& a, const StoredBlk<N, T>& b) {
   Blk<N> c{};
   for (int r = 0; r < N; ++r)
     for (int k = 0; k < N; ++k) {
       const double ark = a[N * r + k];
-      for (int j = 0; j < N; ++j) c[N * r + j] += ark * b[N * k + j];
+      for (int j = 0; j < N; ++j) c[N * r + j] += ark * static_cast<double>(b[N * k + j]);
     }
   return c;
 }
 
 // c −= a b, accumulated in a local copy of c: a, b and c are distinct blocks of one vector, and
 // without the copy the compiler must assume that each store to c may change a or b.
-template <int N>
-void multiply_subtract(const Blk<N>& a, const Blk<N>& b, Blk<N>& c) {
+template <int N, class T = double>
+void multiply_subtract(const Blk<N>& a, const StoredBlk<N, T>& b, Blk<N>& c) {
   Blk<N> acc = c;
   for (int r = 0; r < N; ++r)
     for (int k = 0; k < N; ++k) {
       const double ark = a[N * r + k];
-      for (int j = 0; j < N; ++j) acc[N * r + j] -= ark * b[N * k + j];
+      for (int j = 0; j < N; ++j) acc[N * r + j] -= ark * static_cast<double>(b[N * k + j]);
     }
   c = acc;
 }
 
-template <int N>
-void multiply_subtract(const Blk<N>& a, const double* x, double* y) {
+template <int N, class T>
+void multiply_subtract(const StoredBlk<N, T>& a, const double* x, double* y) {
   for (int r = 0; r < N; ++r) {
     double acc = 0.0;
-    for (int k = 0; k < N; ++k) acc += a[N * r + k] * x[k];
+    for (int k = 0; k < N; ++k) acc += static_cast<double>(a[N * r + k]) * x[k];
     y[r] -= acc;
   }
 }
@@ -107,57 +110,91 @@ void factor_in_place(Index n, const std::vector<Index>& row_start, const std::ve
   }
 }
 
+// The mixed-precision IKJ ILU(0): row i is gathered into a double work row (`gather(i, row)`
+// writes its row_start[i+1] − row_start[i] blocks), eliminated in double with the finished rows
+// k < i read from the float factors, its pivot inverted in double, and only then rounded to float.
+// No double copy of the whole pattern exists (half the bytes of the double storage).
+template <int N, class Gather>
+void factor_rows_single(Index n, const std::vector<Index>& row_start, const std::vector<Index>& column,
+                        const std::vector<Index>& diagonal_position, Gather&& gather,
+                        std::vector<StoredBlk<N, float>>& out) {
+  std::vector<Index> where(static_cast<std::size_t>(n), -1);  // column → position in the work row
+  std::vector<Blk<N>> row;
+  for (Index i = 0; i < n; ++i) {
+    const Index start = row_start[i];
+    const auto len = static_cast<std::size_t>(row_start[i + 1] - start);
+    if (row.size() < len) row.resize(len);
+    gather(i, row.data());
+    for (Index p = start; p < row_start[i + 1]; ++p) where[static_cast<std::size_t>(column[p])] = p - start;
+    for (Index p = start; p < diagonal_position[i]; ++p) {
+      const Index k = column[p];
+      Blk<N>& lik = row[static_cast<std::size_t>(p - start)];
+      lik = multiply<N, float>(lik, out[static_cast<std::size_t>(diagonal_position[k])]);
+      for (Index q = diagonal_position[k] + 1; q < row_start[k + 1]; ++q) {
+        const Index w = where[static_cast<std::size_t>(column[q])];
+        if (w >= 0) multiply_subtract<N, float>(lik, out[static_cast<std::size_t>(q)], row[static_cast<std::size_t>(w)]);
+      }
+    }
+    Blk<N>& d = row[static_cast<std::size_t>(diagonal_position[i] - start)];
+    d = inverse<N>(d);
+    for (std::size_t m = 0; m < len; ++m)
+      for (int c = 0; c < N * N; ++c)
+        out[static_cast<std::size_t>(start) + m][static_cast<std::size_t>(c)] = static_cast<float>(row[m][static_cast<std::size_t>(c)]);
+    for (Index p = start; p < row_start[i + 1]; ++p) where[static_cast<std::size_t>(column[p])] = -1;
+  }
+}
+
 /// z = (L U)⁻¹ b, N values per node in both.
-template <int N>
+template <int N, class T>
 void solve_blocks(Index n, const std::vector<Index>& row_start, const std::vector<Index>& column,
-                  const std::vector<Index>& diagonal_position, const std::vector<Blk<N>>& values, const double* b,
+                  const std::vector<Index>& diagonal_position, const std::vector<StoredBlk<N, T>>& values, const double* b,
                   double* z) {
   // L y = b (unit diagonal), then U z = y.
   for (Index i = 0; i < n; ++i) {
     double y[N];
     for (int m = 0; m < N; ++m) y[m] = b[static_cast<std::size_t>(N * i + m)];
     for (Index p = row_start[i]; p < diagonal_position[i]; ++p)
-      multiply_subtract<N>(values[static_cast<std::size_t>(p)], &z[static_cast<std::size_t>(N * column[p])], y);
+      multiply_subtract<N, T>(values[static_cast<std::size_t>(p)], &z[static_cast<std::size_t>(N * column[p])], y);
     for (int m = 0; m < N; ++m) z[static_cast<std::size_t>(N * i + m)] = y[m];
   }
   for (Index i = n; i-- > 0;) {
     double y[N];
     for (int m = 0; m < N; ++m) y[m] = z[static_cast<std::size_t>(N * i + m)];
     for (Index p = diagonal_position[i] + 1; p < row_start[i + 1]; ++p)
-      multiply_subtract<N>(values[static_cast<std::size_t>(p)], &z[static_cast<std::size_t>(N * column[p])], y);
-    const Blk<N>& dinv = values[static_cast<std::size_t>(diagonal_position[i])];
+      multiply_subtract<N, T>(values[static_cast<std::size_t>(p)], &z[static_cast<std::size_t>(N * column[p])], y);
+    const StoredBlk<N, T>& dinv = values[static_cast<std::size_t>(diagonal_position[i])];
     for (int r = 0; r < N; ++r) {
       double acc = 0.0;
-      for (int c = 0; c < N; ++c) acc += dinv[static_cast<std::size_t>(N * r + c)] * y[c];
+      for (int c = 0; c < N; ++c) acc += static_cast<double>(dinv[static_cast<std::size_t>(N * r + c)]) * y[c];
       z[static_cast<std::size_t>(N * i + r)] = acc;
     }
   }
 }
 
 /// z = (L U)⁻ᵀ b, N values per node in both (z may not alias b).
-template <int N>
+template <int N, class T>
 void solve_transposed_blocks(Index n, const std::vector<Index>& row_start, const std::vector<Index>& column,
-                             const std::vector<Index>& diagonal_position, const std::vector<Blk<N>>& values,
+                             const std::vector<Index>& diagonal_position, const std::vector<StoredBlk<N, T>>& values,
                              const double* b, double* z) {
   // Uᵀ y = b: row i of Uᵀ is D_iᵀ y_i + Σ_{k<i} U_kiᵀ y_k, so once y_i is known its
   // contributions U_ijᵀ y_i (the stored row i of U) leave the pending right-hand sides of j > i.
   std::copy(b, b + static_cast<std::ptrdiff_t>(N * n), z);
   for (Index i = 0; i < n; ++i) {
     double* zi = &z[static_cast<std::size_t>(N * i)];
-    const Blk<N>& dinv = values[static_cast<std::size_t>(diagonal_position[i])];
+    const StoredBlk<N, T>& dinv = values[static_cast<std::size_t>(diagonal_position[i])];
     double y[N];
     for (int r = 0; r < N; ++r) {
       double acc = 0.0;
-      for (int c = 0; c < N; ++c) acc += dinv[static_cast<std::size_t>(N * c + r)] * zi[c];
+      for (int c = 0; c < N; ++c) acc += static_cast<double>(dinv[static_cast<std::size_t>(N * c + r)]) * zi[c];
       y[r] = acc;
     }
     for (int r = 0; r < N; ++r) zi[r] = y[r];
     for (Index p = diagonal_position[i] + 1; p < row_start[i + 1]; ++p) {
-      const Blk<N>& u = values[static_cast<std::size_t>(p)];
+      const StoredBlk<N, T>& u = values[static_cast<std::size_t>(p)];
       double* zj = &z[static_cast<std::size_t>(N * column[p])];
       for (int c = 0; c < N; ++c) {
         double acc = 0.0;
-        for (int r = 0; r < N; ++r) acc += u[static_cast<std::size_t>(N * r + c)] * y[r];
+        for (int r = 0; r < N; ++r) acc += static_cast<double>(u[static_cast<std::size_t>(N * r + c)]) * y[r];
         zj[c] -= acc;
       }
     }
@@ -167,11 +204,11 @@ void solve_transposed_blocks(Index n, const std::vector<Index>& row_start, const
   for (Index i = n; i-- > 0;) {
     const double* zi = &z[static_cast<std::size_t>(N * i)];
     for (Index p = row_start[i]; p < diagonal_position[i]; ++p) {
-      const Blk<N>& l = values[static_cast<std::size_t>(p)];
+      const StoredBlk<N, T>& l = values[static_cast<std::size_t>(p)];
       double* zk = &z[static_cast<std::size_t>(N * column[p])];
       for (int c = 0; c < N; ++c) {
         double acc = 0.0;
-        for (int r = 0; r < N; ++r) acc += l[static_cast<std::size_t>(N * r + c)] * zi[r];
+        for (int r = 0; r < N; ++r) acc += static_cast<double>(l[static_cast<std::size_t>(N * r + c)]) * zi[r];
         zk[c] -= acc;
       }
     }
@@ -217,25 +254,37 @@ BlockIlu0::BlockIlu0(const FlowGeometry& g, bool reduce) : g_(g), n_(g.n_owned) 
   if (span_ > 0) values4_.resize(column_.size());
 }
 
-bool BlockIlu0::gather_reduced(const BlockJacobian& jac, std::span<const Block> diagonal) {
+BlockIlu0::BlockIlu0(const FlowGeometry& g, bool reduce, Precision precision) : BlockIlu0(g, reduce) {
+  single_ = precision == Precision::single;
+  if (!single_) return;
+  // The float storages replace the double ones (allocated here for the same reason as those).
+  std::vector<Block>().swap(values_);
+  std::vector<Block4>().swap(values4_);
+  values_f_.resize(column_.size());
+  if (span_ > 0) values4_f_.resize(column_.size());
+}
+
+const Block& BlockIlu0::entry_source(const BlockJacobian& jac, std::span<const Block> diagonal, Index i, Index p,
+                                     double& sign) const {
   const auto& E = g_.edges;
+  const Index e = entry_edge_[static_cast<std::size_t>(p)];
+  sign = 1.0;
+  if (e < 0) return diagonal[static_cast<std::size_t>(i)];
+  if (E.nodes[e][0] == i) return jac.edge_right[static_cast<std::size_t>(e)];
+  sign = -1.0;
+  return jac.edge_left[static_cast<std::size_t>(e)];
+}
+
+bool BlockIlu0::reducible(const BlockJacobian& jac, std::span<const Block> diagonal) const {
   const auto s = static_cast<std::size_t>(span_);
-  const auto source = [&](Index i, Index p, double& sign) -> const Block& {
-    const Index e = entry_edge_[static_cast<std::size_t>(p)];
-    sign = 1.0;
-    if (e < 0) return diagonal[static_cast<std::size_t>(i)];
-    if (E.nodes[e][0] == i) return jac.edge_right[static_cast<std::size_t>(e)];
-    sign = -1.0;
-    return jac.edge_left[static_cast<std::size_t>(e)];
-  };
-  // First the check, reading only (an extruded grid's span column couples at its first row):
-  // the span row of each diagonal block is the unit row, the span column of every other row
-  // that is not a strong row is zero.
+  // Reading only (an extruded grid's span column couples at its first row): the span row of
+  // each diagonal block is the unit row, the span column of every other row that is not a
+  // strong row is zero.
   for (Index i = 0; i < n_; ++i) {
     const unsigned mask = g_.symmetry_mask[static_cast<std::size_t>(i)];
     for (Index p = row_start_[i]; p < row_start_[i + 1]; ++p) {
       double sign = 1.0;
-      const Block& a = source(i, p, sign);
+      const Block& a = entry_source(jac, diagonal, i, p, sign);
       const bool diag = p == diagonal_position_[static_cast<std::size_t>(i)];
       if (diag)
         for (std::size_t c = 0; c < 5; ++c)
@@ -247,60 +296,78 @@ bool BlockIlu0::gather_reduced(const BlockJacobian& jac, std::span<const Block> 
       }
     }
   }
-  values4_.resize(column_.size());
-  for (Index i = 0; i < n_; ++i) {
-    const unsigned mask = g_.symmetry_mask[static_cast<std::size_t>(i)];
-    for (Index p = row_start_[i]; p < row_start_[i + 1]; ++p) {
-      double sign = 1.0;
-      const Block& a = source(i, p, sign);
-      const bool diag = p == diagonal_position_[static_cast<std::size_t>(i)];
-      Block4& b = values4_[static_cast<std::size_t>(p)];
-      for (std::size_t r = 0; r < 4; ++r) {
-        const auto rr = static_cast<std::size_t>(kept_[r]);
-        const bool strong = !diag && rr >= 1 && rr <= 3 && (mask & (1u << (rr - 1)));
-        for (std::size_t c = 0; c < 4; ++c)
-          b[4 * r + c] = strong ? 0.0 : sign * a[5 * rr + static_cast<std::size_t>(kept_[c])];
-      }
-    }
-  }
   return true;
 }
 
-void BlockIlu0::gather_full(const BlockJacobian& jac, std::span<const Block> diagonal) {
+void BlockIlu0::gather_row_reduced(const BlockJacobian& jac, std::span<const Block> diagonal, Index i,
+                                   Block4* out) const {
+  const unsigned mask = g_.symmetry_mask[static_cast<std::size_t>(i)];
+  for (Index p = row_start_[i]; p < row_start_[i + 1]; ++p) {
+    double sign = 1.0;
+    const Block& a = entry_source(jac, diagonal, i, p, sign);
+    const bool diag = p == diagonal_position_[static_cast<std::size_t>(i)];
+    Block4& b = out[p - row_start_[i]];
+    for (std::size_t r = 0; r < 4; ++r) {
+      const auto rr = static_cast<std::size_t>(kept_[r]);
+      const bool strong = !diag && rr >= 1 && rr <= 3 && (mask & (1u << (rr - 1)));
+      for (std::size_t c = 0; c < 4; ++c)
+        b[4 * r + c] = strong ? 0.0 : sign * a[5 * rr + static_cast<std::size_t>(kept_[c])];
+    }
+  }
+}
+
+void BlockIlu0::gather_row_full(const BlockJacobian& jac, std::span<const Block> diagonal, Index i,
+                                Block* out) const {
   const auto& E = g_.edges;
   // ∂R_i/∂Q_o is edge_right for e = (i, o) and −edge_left for e = (o, i).
-  values_.resize(column_.size());
-  for (Index i = 0; i < n_; ++i) {
-    const unsigned mask = g_.symmetry_mask[static_cast<std::size_t>(i)];
-    for (Index p = row_start_[i]; p < row_start_[i + 1]; ++p) {
-      Block& a = values_[static_cast<std::size_t>(p)];
-      const Index e = entry_edge_[static_cast<std::size_t>(p)];
-      if (e < 0) {
-        a = diagonal[static_cast<std::size_t>(i)];
-        continue;
-      }
-      if (E.nodes[e][0] == i) {
-        a = jac.edge_right[static_cast<std::size_t>(e)];
-      } else {
-        a = jac.edge_left[static_cast<std::size_t>(e)];
-        for (double& v : a) v = -v;
-      }
-      for (int d = 0; d < 3; ++d)
-        if (mask & (1u << d))
-          for (int c = 0; c < 5; ++c) a[static_cast<std::size_t>(5 * (1 + d) + c)] = 0.0;
+  const unsigned mask = g_.symmetry_mask[static_cast<std::size_t>(i)];
+  for (Index p = row_start_[i]; p < row_start_[i + 1]; ++p) {
+    Block& a = out[p - row_start_[i]];
+    const Index e = entry_edge_[static_cast<std::size_t>(p)];
+    if (e < 0) {
+      a = diagonal[static_cast<std::size_t>(i)];
+      continue;
     }
+    if (E.nodes[e][0] == i) {
+      a = jac.edge_right[static_cast<std::size_t>(e)];
+    } else {
+      a = jac.edge_left[static_cast<std::size_t>(e)];
+      for (double& v : a) v = -v;
+    }
+    for (int d = 0; d < 3; ++d)
+      if (mask & (1u << d))
+        for (int c = 0; c < 5; ++c) a[static_cast<std::size_t>(5 * (1 + d) + c)] = 0.0;
   }
 }
 
 void BlockIlu0::factor(const BlockJacobian& jac, std::span<const Block> diagonal) {
-  reduced_ = span_ > 0 && gather_reduced(jac, diagonal);
+  reduced_ = span_ > 0 && reducible(jac, diagonal);
+  if (single_) {
+    if (reduced_) {
+      if (!values_f_.empty()) std::vector<BlockF>().swap(values_f_);
+      values4_f_.resize(column_.size());
+      factor_rows_single<4>(
+          n_, row_start_, column_, diagonal_position_,
+          [&](Index i, Block4* row) { gather_row_reduced(jac, diagonal, i, row); }, values4_f_);
+    } else {
+      if (!values4_f_.empty()) std::vector<Block4F>().swap(values4_f_);
+      values_f_.resize(column_.size());
+      factor_rows_single<5>(
+          n_, row_start_, column_, diagonal_position_,
+          [&](Index i, Block* row) { gather_row_full(jac, diagonal, i, row); }, values_f_);
+    }
+    return;
+  }
   if (reduced_) {
     if (!values_.empty()) std::vector<Block>().swap(values_);  // release the other storage
+    values4_.resize(column_.size());
+    for (Index i = 0; i < n_; ++i) gather_row_reduced(jac, diagonal, i, &values4_[static_cast<std::size_t>(row_start_[i])]);
     factor_in_place<4>(n_, row_start_, column_, diagonal_position_, values4_);
     return;
   }
   if (!values4_.empty()) std::vector<Block4>().swap(values4_);
-  gather_full(jac, diagonal);
+  values_.resize(column_.size());
+  for (Index i = 0; i < n_; ++i) gather_row_full(jac, diagonal, i, &values_[static_cast<std::size_t>(row_start_[i])]);
   // The 5×5 IKJ ILU(0) as it was before the reduced blocks (flow/block_lu.hpp's kernels; the
   // template of factor_in_place<5> measured ~35 % slower on the extruded NACA 0012 grid).
   std::vector<Index> where(static_cast<std::size_t>(n_), -1);  // column → position in row i
@@ -342,22 +409,35 @@ void BlockIlu0::unpack_reduced(std::span<const double> b, std::span<double> z) c
 
 void BlockIlu0::solve(std::span<const double> b, std::span<double> z) const {
   if (!reduced_) {
-    solve_blocks<5>(n_, row_start_, column_, diagonal_position_, values_, b.data(), z.data());
+    if (single_)
+      solve_blocks<5>(n_, row_start_, column_, diagonal_position_, values_f_, b.data(), z.data());
+    else
+      solve_blocks<5>(n_, row_start_, column_, diagonal_position_, values_, b.data(), z.data());
     return;
   }
   pack_reduced(b);
-  solve_blocks<4>(n_, row_start_, column_, diagonal_position_, values4_, packed_b_.data(), packed_z_.data());
+  if (single_)
+    solve_blocks<4>(n_, row_start_, column_, diagonal_position_, values4_f_, packed_b_.data(), packed_z_.data());
+  else
+    solve_blocks<4>(n_, row_start_, column_, diagonal_position_, values4_, packed_b_.data(), packed_z_.data());
   unpack_reduced(b, z);
 }
 
 void BlockIlu0::solve_transposed(std::span<const double> b, std::span<double> z) const {
   if (!reduced_) {
-    solve_transposed_blocks<5>(n_, row_start_, column_, diagonal_position_, values_, b.data(), z.data());
+    if (single_)
+      solve_transposed_blocks<5>(n_, row_start_, column_, diagonal_position_, values_f_, b.data(), z.data());
+    else
+      solve_transposed_blocks<5>(n_, row_start_, column_, diagonal_position_, values_, b.data(), z.data());
     return;
   }
   pack_reduced(b);
-  solve_transposed_blocks<4>(n_, row_start_, column_, diagonal_position_, values4_, packed_b_.data(),
-                             packed_z_.data());
+  if (single_)
+    solve_transposed_blocks<4>(n_, row_start_, column_, diagonal_position_, values4_f_, packed_b_.data(),
+                               packed_z_.data());
+  else
+    solve_transposed_blocks<4>(n_, row_start_, column_, diagonal_position_, values4_, packed_b_.data(),
+                               packed_z_.data());
   unpack_reduced(b, z);
 }
 

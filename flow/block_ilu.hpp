@@ -31,8 +31,16 @@ namespace rmdo::flow {
 
 class BlockIlu0 {
  public:
+  /// How the factors are stored (`[solver] ilu_precision`). `single`: each row is gathered and
+  /// eliminated in double (the finished rows k < i read from float), its pivot inverted in double,
+  /// then rounded to float; the solves read float and accumulate in double. Only the
+  /// preconditioner changes (the residual, J·v and GMRES stay double, so the converged solution
+  /// does not), with half the bytes of the factors and no double copy of A's pattern.
+  enum class Precision { double_, single };
+
   /// The pattern of the owned rows of `geometry` (which must outlive this object).
   explicit BlockIlu0(const FlowGeometry& geometry, bool reduce = true);
+  BlockIlu0(const FlowGeometry& geometry, bool reduce, Precision precision);
 
   /// Factorises A with diagonal blocks `diagonal` (one per owned node, pseudo-time term and
   /// unit symmetry rows included) and the edge blocks of `jacobian` (rows masked by
@@ -52,7 +60,12 @@ class BlockIlu0 {
   /// Stored blocks (pattern size), for memory figures.
   std::size_t n_blocks() const { return column_.size(); }
   /// Bytes of the stored factors (4×4 or 5×5 blocks, whichever the last factor() used).
-  std::size_t value_bytes() const { return values_.size() * sizeof(Block) + values4_.size() * sizeof(Block4); }
+  std::size_t value_bytes() const {
+    return values_.size() * sizeof(Block) + values4_.size() * sizeof(Block4) + values_f_.size() * sizeof(BlockF) +
+           values4_f_.size() * sizeof(Block4F);
+  }
+  /// Whether the factors are stored in float.
+  bool single_precision() const { return single_; }
   /// The component (1–3) the last factor() left out of its 4×4 blocks, or −1 (5×5 blocks).
   int reduced_component() const { return reduced_ ? span_ : -1; }
 
@@ -62,8 +75,16 @@ class BlockIlu0 {
   /// z from packed_z_, with the unit span rows z_span = b_span.
   void unpack_reduced(std::span<const double> b, std::span<double> z) const;
   using Block4 = std::array<double, 16>;
-  bool gather_reduced(const BlockJacobian& jacobian, std::span<const Block> diagonal);
-  void gather_full(const BlockJacobian& jacobian, std::span<const Block> diagonal);
+  using BlockF = std::array<float, 25>;
+  using Block4F = std::array<float, 16>;
+  /// A's entry p of row i: the block it is taken from and its sign.
+  const Block& entry_source(const BlockJacobian& jacobian, std::span<const Block> diagonal, Index i, Index p,
+                            double& sign) const;
+  /// Whether A has the reduced (unit span row ⊕ 4×4) structure (read only).
+  bool reducible(const BlockJacobian& jacobian, std::span<const Block> diagonal) const;
+  /// Row i of A into out[0, row length): 4×4 blocks (reduced) or 5×5 with strong rows masked.
+  void gather_row_reduced(const BlockJacobian& jacobian, std::span<const Block> diagonal, Index i, Block4* out) const;
+  void gather_row_full(const BlockJacobian& jacobian, std::span<const Block> diagonal, Index i, Block* out) const;
 
   const FlowGeometry& g_;
   Index n_ = 0;
@@ -77,6 +98,9 @@ class BlockIlu0 {
   std::vector<Index> entry_edge_;  // edge of an off-diagonal entry (−1 on the diagonal)
   std::vector<Block> values_;      // L (strictly lower), U (upper), diagonal: inverted pivots
   std::vector<Block4> values4_;    // the same, 4×4 (reduced_)
+  bool single_ = false;            // factors stored in float (values_f_, values4_f_) instead
+  std::vector<BlockF> values_f_;
+  std::vector<Block4F> values4_f_;
 };
 
 }  // namespace rmdo::flow

@@ -237,6 +237,7 @@ FlowCase load_flow_case(const Config& cfg) {
                                                                             : SolverParams::Preconditioner::sweeps;
   sp.linear_iterations = static_cast<int>(cfg.get<std::int64_t>("solver.linear_iterations"));
   sp.linear_tolerance = cfg.get<double>("solver.linear_tolerance");
+  sp.ilu_single = cfg.get<std::string>("solver.ilu_precision") == "single";
   sp.limiter_freeze_orders = cfg.get<double>("solver.limiter_freeze_orders");
   sp.limiter_freeze_iteration = static_cast<int>(cfg.get<std::int64_t>("solver.limiter_freeze_iteration"));
   auto& nk = sp.newton;

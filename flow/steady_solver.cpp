@@ -217,7 +217,8 @@ void SteadySolver::factor_diagonals() {
         for (int c = 0; c < 5; ++c) diag_[i][5 * (1 + a) + c] = c == 1 + a ? 1.0 : 0.0;
   }
   if (sp_.preconditioner == SolverParams::Preconditioner::ilu0) {
-    if (!ilu_) ilu_ = std::make_unique<BlockIlu0>(g_, sp_.reduced_blocks);
+    if (!ilu_) ilu_ = std::make_unique<BlockIlu0>(
+          g_, sp_.reduced_blocks, sp_.ilu_single ? BlockIlu0::Precision::single : BlockIlu0::Precision::double_);
     ilu_->factor(jac_, diag_);
     return;
   }

@@ -56,6 +56,9 @@ struct SolverParams {
   /// the 4×4 blocks of the other components (BlockIlu0's reduction, the same values as 5×5);
   /// false keeps the 5×5 blocks (the before/after comparison of bench_flow_steady).
   bool reduced_blocks = true;
+  /// `[solver] ilu_precision`: the ILU(0) factors stored in double or (single) in float, built and
+  /// applied with double accumulation (BlockIlu0::Precision; the converged solution is the same).
+  bool ilu_single = false;
   /// Limiter freezing in any phase (ResidualParams::freeze_limiter): from the first iteration
   /// whose ‖R‖₂ is `limiter_freeze_orders` below ‖R⁰‖₂, or from iteration
   /// `limiter_freeze_iteration`, whichever comes first, the limiter values of that iteration's

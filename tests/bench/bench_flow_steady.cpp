@@ -14,7 +14,8 @@
 // its ILU(0) and first-order products on 5×5 blocks instead of 4×4, for before/after runs),
 // --linear-tolerance (of the start-up GMRES, 0.1), --renumber rcm (reverse Cuthill–McKee node
 // order, as [grid] renumber), --forcing ew [--forcing-max 0.5] (the Newton steps' Eisenstat–Walker
-// forcing term instead of the fixed tolerance 1e-2), and --case wing3d --mesh <wing3d_50k.su2>
+// forcing term instead of the fixed tolerance 1e-2), --ilu-precision single (the ILU(0) factors
+// stored in float, as [solver] ilu_precision), and --case wing3d --mesh <wing3d_50k.su2>
 // for the 3-D peer mesh of ../shared/peers/wing3d (ONERA M6 planform, M 0.84, α 3.06°; gunzip it
 // outside the repository first). The kernel table splits one iteration into its parts (node
 // gradients, time step, first-order Jacobian by the analytic Roe blocks and by the Dual<10>
@@ -57,7 +58,7 @@ int main(int argc, char** argv) {
   double orders = 10.0;
   int repeats = 20;
   bool ilu = false, verbose = false, kernels = true, wing = false, dual_jacobian = false, two_d = false,
-       reduced = true, rcm = false, eisenstat_walker = false;
+       reduced = true, rcm = false, eisenstat_walker = false, ilu_single = false;
   int linear_iterations = 0, ramp = 100, gmres_iterations = 30, refresh = 1, newton_refresh = 1;
   double forcing_max = 0.5, cfl_max = 200.0, switch_orders = 1.0, newton_cfl_max = 1e8, linear_tolerance = 0.1;
   for (int a = 1; a + 1 < argc; a += 2) {
@@ -84,6 +85,7 @@ int main(int argc, char** argv) {
     if (k == "--renumber") rcm = std::string(argv[a + 1]) == "rcm";
     if (k == "--forcing") eisenstat_walker = std::string(argv[a + 1]) == "ew";
     if (k == "--forcing-max") forcing_max = std::atof(argv[a + 1]);
+    if (k == "--ilu-precision") ilu_single = std::string(argv[a + 1]) == "single";
   }
   if (!std::filesystem::exists(mesh_path)) {
     std::printf("mesh %s not found: nothing to measure\n", mesh_path.c_str());
@@ -130,6 +132,7 @@ int main(int argc, char** argv) {
   sp.linear_iterations = linear_iterations;
   sp.linear_tolerance = linear_tolerance;
   sp.reduced_blocks = reduced;
+  sp.ilu_single = ilu_single;
   sp.newton.enabled = true;
   sp.newton.switch_orders = switch_orders;
   sp.newton.gmres_max_iterations = gmres_iterations;
@@ -191,7 +194,7 @@ int main(int argc, char** argv) {
         if (geom.symmetry_mask[i] & (1u << a))
           for (int c = 0; c < 5; ++c) diag[i][5 * (1 + a) + c] = c == 1 + a ? 1.0 : 0.0;
     }
-    BlockIlu0 ilu(geom, reduced);
+    BlockIlu0 ilu(geom, reduced, ilu_single ? BlockIlu0::Precision::single : BlockIlu0::Precision::double_);
     t0 = cpu_seconds();
     for (int k = 0; k < repeats; ++k) ilu.factor(jac, diag);
     us_ilu_factor = 1e6 * (cpu_seconds() - t0) / (repeats * n);

@@ -3,7 +3,9 @@
 // (5×5 products of O(1) blocks, a few hundred operations per entry, then a dense inverse of a
 // well-conditioned matrix), and differs from A outside it (the dropped fill). The rows of
 // symmetry components are unit rows, as in the point-implicit sweeps. In the 2-D mode the
-// factors are 4×4 blocks (the span row left out) and solve like the 5×5 ones.
+// factors are 4×4 blocks (the span row left out) and solve like the 5×5 ones. With the factors
+// stored in float (`[solver] ilu_precision = "single"`) the solves agree with the double ones to
+// single precision, and GMRES preconditioned by them converges to the same solution.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -12,6 +14,7 @@
 #include <vector>
 
 #include "flow/block_ilu.hpp"
+#include "flow/gmres.hpp"
 #include "flow/jacobian.hpp"
 #include "flow/two_dimensional.hpp"
 #include "flow_test_support.hpp"
@@ -231,6 +234,111 @@ TEST(BlockIlu0, FallsBackToFiveByFiveWhenTheSpanColumnCouples) {
   op.jac.edge_right[3][5 * 0 + s] = 0.0;
   reduced.factor(op.jac, op.diag);
   EXPECT_EQ(reduced.reduced_component(), s);
+}
+
+// Float factors: relative difference to the double solve of the order of float round-off
+// (2⁻²⁴ ≈ 6e-8 per stored entry, amplified by the conditioning of the triangular factors of a
+// small diagonally dominant operator: 1e-5 allows two orders of that), but not zero (float
+// really is stored), and half the bytes.
+void expect_single_solves_as_double(const FlowGeometry& geom, const BlockJacobian& jac, const std::vector<Block>& diag,
+                                    bool reduce) {
+  BlockIlu0 dbl(geom, reduce), sgl(geom, reduce, BlockIlu0::Precision::single);
+  dbl.factor(jac, diag);
+  sgl.factor(jac, diag);
+  ASSERT_TRUE(sgl.single_precision());
+  ASSERT_FALSE(dbl.single_precision());
+  EXPECT_EQ(sgl.reduced_component(), dbl.reduced_component());
+  EXPECT_EQ(2 * sgl.value_bytes(), dbl.value_bytes());
+  const auto n = static_cast<std::size_t>(5 * geom.n_owned);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> b(n);
+  for (double& v : b) v = u(rng);
+  std::vector<double> zd(n), zs(n), td(n), ts(n);
+  dbl.solve(b, zd);
+  sgl.solve(b, zs);
+  dbl.solve_transposed(b, td);
+  sgl.solve_transposed(b, ts);
+  double scale = 0.0, tscale = 0.0;
+  for (double v : zd) scale = std::max(scale, std::abs(v));
+  for (double v : td) tscale = std::max(tscale, std::abs(v));
+  ASSERT_GT(scale, 1e-3);
+  const double dz = max_abs_difference(zs, zd) / scale, dt = max_abs_difference(ts, td) / tscale;
+  EXPECT_LE(dz, 1e-5);
+  EXPECT_LE(dt, 1e-5);
+  EXPECT_GT(dz, 0.0);
+  EXPECT_GT(dt, 1e-12);
+  // The transposed float solve is still the exact transpose of the float forward solve:
+  // ⟨c, M⁻¹ b⟩ = ⟨M⁻ᵀ c, b⟩ to double round-off (both read the same float factors).
+  std::vector<double> c(n), mc(n);
+  for (double& v : c) v = u(rng);
+  sgl.solve_transposed(c, mc);
+  double lhs = 0.0, rhs = 0.0, mag = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    lhs += c[k] * zs[k];
+    rhs += mc[k] * b[k];
+    mag += std::abs(c[k] * zs[k]);
+  }
+  EXPECT_NEAR(lhs, rhs, 1e-13 * mag);
+}
+
+TEST(BlockIlu0, SinglePrecisionFactorsSolveAsTheDoubleOnesToFloatRoundOff) {
+  grids::BoxParams bp;
+  bp.cells = {3, 2, 2};
+  bp.elements = grids::BoxElements::tetra;
+  bp.perturbation = 0.2;
+  bp.bc_codes = {5000, 5000, 6662, 6662, 3000, 5000};
+  const auto op = make_operator(bp);
+  expect_single_solves_as_double(op.geom, op.jac, op.diag, true);  // 5×5 blocks
+  const auto planar = make_planar_operator(6);
+  expect_single_solves_as_double(planar.folded.geometry, planar.jac, planar.diag, true);  // 4×4 blocks
+  expect_single_solves_as_double(planar.folded.geometry, planar.jac, planar.diag, false);
+}
+
+// The preconditioner is only a preconditioner: GMRES on A x = b to 1e-14 with either factors
+// gives the same x to 1e-12 relative (both within 1e-14 ‖b‖ of the residual's zero; A's
+// condition number here is O(10), so the two solutions agree to ~1e-13).
+TEST(BlockIlu0, GmresWithSinglePrecisionFactorsConvergesToTheSameSolution) {
+  grids::BoxParams bp;
+  bp.cells = {4, 3, 3};
+  bp.elements = grids::BoxElements::tetra;
+  bp.perturbation = 0.2;
+  bp.bc_codes = {5000, 5000, 6662, 6662, 3000, 5000};
+  const auto op = make_operator(bp);
+  const Eigen::MatrixXd a = dense(op);
+  const auto n = static_cast<std::size_t>(a.rows());
+  std::vector<double> b(n);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (double& v : b) v = u(rng);
+  const LinearMap apply = [&](std::span<const double> x, std::span<double> y) {
+    const Eigen::Map<const Eigen::VectorXd> xv(x.data(), static_cast<Eigen::Index>(x.size()));
+    Eigen::Map<Eigen::VectorXd>(y.data(), static_cast<Eigen::Index>(y.size())) = a * xv;
+  };
+  const InnerProduct dot = [](std::span<const double> x, std::span<const double> y) {
+    double s = 0.0;
+    for (std::size_t k = 0; k < x.size(); ++k) s += x[k] * y[k];
+    return s;
+  };
+  GmresParams gp;
+  gp.restart = 40;
+  gp.max_iterations = 400;
+  gp.relative_tolerance = 1e-14;
+  std::vector<double> xs[2];
+  int iterations[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    BlockIlu0 ilu(op.geom, true, k == 0 ? BlockIlu0::Precision::double_ : BlockIlu0::Precision::single);
+    ilu.factor(op.jac, op.diag);
+    const LinearMap m = [&](std::span<const double> x, std::span<double> y) { ilu.solve(x, y); };
+    xs[k].assign(n, 0.0);
+    const auto r = gmres_solve(apply, m, b, xs[k], gp, dot);
+    ASSERT_TRUE(r.converged) << k;
+    iterations[k] = r.iterations;
+  }
+  double scale = 0.0;
+  for (double v : xs[0]) scale = std::max(scale, std::abs(v));
+  EXPECT_LE(max_abs_difference(xs[0], xs[1]), 1e-12 * scale);
+  EXPECT_LE(iterations[1], iterations[0] + 2);  // float rounding does not weaken ILU(0) here
 }
 
 }  // namespace
