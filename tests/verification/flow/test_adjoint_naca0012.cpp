@@ -112,6 +112,49 @@ TEST_F(AdjointNaca0012, GradientsMatchComplexStepAndTangent) {
   EXPECT_NEAR(slope_rad, 7.26, 0.15 * 7.26);
 }
 
+// Probe output functions ([[adjoint.function]] coefficient = 'probe'): the cp at the wall node
+// of the suction peak, the Mach number at an off-body node, and a composite of a probe and CL,
+// adjoint against the complex step of the whole solver (the same 1e-8 as the coefficients).
+TEST_F(AdjointNaca0012, ProbeGradientsMatchComplexStep) {
+  const auto& g = c_->geom;
+  const auto w = primitives(g, c_->q, c_->ctx.residual.gas);
+  Index peak = -1;
+  for (const auto& b : g.boundary)
+    if (is_wall(g.patches[static_cast<std::size_t>(b.patch)].kind) && (peak < 0 || w[b.node].p < w[peak].p))
+      peak = b.node;
+  const Index off_body = g.n_nodes / 2;
+  const auto probe = [](ProbeQuantity q, Index node, double weight, double target, double power) {
+    OutputTerm t;
+    t.weight = weight;
+    t.target = target;
+    t.power = power;
+    t.probe = ProbeTarget{"p", q, node};
+    return t;
+  };
+  const std::vector<OutputFunction> fns = {
+      {"cp_peak", {probe(ProbeQuantity::cp, peak, 1.0, 0.0, 1.0)}},
+      {"mach_field", {probe(ProbeQuantity::mach, off_body, 1.0, 0.0, 1.0)}},
+      {"cp_target", {probe(ProbeQuantity::cp, peak, 2.0, -1.0, 2.0), {Coefficient::cl, 1.0, 0.0, 1.0}}}};
+  std::printf("probe nodes: suction peak %ld (cp %.6f), off-body %ld\n", static_cast<long>(peak),
+              evaluate_output(fns[0], c_->ctx, c_->q), static_cast<long>(off_body));
+  const std::vector<FreestreamVariable> vars = {FreestreamVariable::alpha_deg, FreestreamVariable::mach};
+  LinearSolverParams lp;
+  lp.method = LinearMethod::gmres;
+  FlowLinearSolver solver(g, c_->ctx.residual, c_->q, lp);
+  const auto adj = adjoint_gradients(solver, c_->ctx, c_->q, fns, vars);
+  ASSERT_TRUE(adj.solve.converged);
+  for (std::size_t v = 0; v < vars.size(); ++v) {
+    const auto cs = complex_step_derivatives(c_->ctx, c_->q, fns, vars[v], ComplexStepParams{});
+    EXPECT_TRUE(cs.converged) << cs.imaginary_orders << " orders";
+    for (std::size_t k = 0; k < fns.size(); ++k) {
+      EXPECT_NEAR(cs.values[k], adj.functions[k].value, 1e-12 * std::abs(adj.functions[k].value));
+      EXPECT_GT(std::abs(cs.derivative[k]), 1e-4);
+      expect_rel(adj.functions[k].gradient[v], cs.derivative[k], 1e-8,
+                 fns[k].name + "/" + freestream_variable_name(vars[v]) + " adj-cs");
+    }
+  }
+}
+
 TEST_F(AdjointNaca0012, GmresAndDefectCorrectionAgree) {
   const auto fns = functions();
   const std::vector<FreestreamVariable> vars = {FreestreamVariable::alpha_deg};
