@@ -205,6 +205,10 @@ void run_rotor_adjoint(const Config& cfg, const flow::FlowCase& c, const std::st
     extra["variables"]["shape:twist:k"] = "per degree of twist at station k, nose up about [shape] span_direction";
     extra["variables"]["shape:thickness:k:m"] = "per chord of bump m's thickness at station k";
     extra["variables"]["shape:camber:k:m"] = "per chord of bump m's camber at station k";
+    if (shape->spec().section.chord)
+      extra["variables"]["shape:chord:k"] = "per unit chord scale at station k (the section scaled about the pitch axis)";
+    if (shape->spec().section.sweep)
+      extra["variables"]["shape:sweep:k"] = "per grid unit of sweep at station k (a shift along [shape] chord_direction)";
     extra["shape_wall_s"] = clock.seconds() - shape_start;
   }
   extra["iterations"] = res.solve.iterations;
