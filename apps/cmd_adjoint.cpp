@@ -8,7 +8,8 @@
 // flow` partitions it and the Euler primal, the Newton polish, the adjoint and the shape
 // gradients (grid sensitivities, the elasticity transpose) run distributed
 // (flow/adjoint/README.md); laminar and RANS-SA run too (alpha and mach; the wall distance to
-// the whole grid's walls, as `rotormdo flow` computes it); viscous shape gradients need one rank.
+// the whole grid's walls, as `rotormdo flow` computes it; laminar shape gradients); RANS-SA
+// shape gradients need one rank.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -149,11 +150,12 @@ void resolve_probe_terms(const Config& cfg, const flow::FlowCase& c, std::vector
 
 /// InputError, naming the case file and key, for what the adjoint does not linearise.
 void check_case_supported(const Config& cfg, const flow::FlowCase& c, const Communicator& comm) {
-  RMDO_CHECK(!c.residual.viscous.enabled || comm.size() == 1 || cfg.get<std::string>("shape.type") == "none", InputError,
-             cfg.source_name() << " (" << cfg.where("shape.type") << "): [shape] on a viscous case with "
+  RMDO_CHECK(!c.turbulence.has_value() || comm.size() == 1 || cfg.get<std::string>("shape.type") == "none",
+             InputError,
+             cfg.source_name() << " (" << cfg.where("shape.type") << "): [shape] on a RANS-SA case with "
                                << comm.size()
-                               << " ranks: the viscous shape gradients run on one rank (the Euler ones and the "
-                                  "laminar and RANS-SA alpha/mach gradients run under mpirun); run without mpirun");
+                               << " ranks: the RANS-SA shape gradients run on one rank (the Euler and laminar ones "
+                                  "and the RANS-SA alpha/mach gradients run under mpirun); run without mpirun");
   RMDO_CHECK(!c.two_dimensional, InputError,
              cfg.where("grid.two_dimensional") << ": rotormdo adjoint runs on the extruded grid only (the 2-D mode "
                                                   "has the same solution): set [grid] two_dimensional = false");
@@ -418,7 +420,8 @@ void run_adjoint(const AdjointArgs& args, ExitStatus& status) {
     // Shape gradients at the reference shape D = 0 (the case grid is X(0)).
     const auto design = grids::shape::reference_design(*shape);
     const auto sg =
-        viscous ? adj::viscous_shape_gradients(mesh, ctx, q, turb.get(), functions, res.adjoints, *chain, design)
+        viscous ? adj::viscous_shape_gradients(mesh, ctx, q, turb.get(), functions, res.adjoints, *chain, design,
+                                               parallel)
                 : adj::shape_gradients(mesh, ctx, q, functions, res.adjoints, *chain, design, parallel);
     for (std::size_t k = 0; k < functions.size(); ++k)
       for (const int v : shape_vars) {

@@ -153,8 +153,6 @@ void add_residual_geometry_adjoint(const FlowGeometry& g, const ResidualParams& 
              "grid sensitivities of a partitioned grid (" << g.n_nodes - g.n_owned
                                                           << " ghost nodes) need its ParallelContext");
   const bool viscous = params.viscous.enabled;
-  RMDO_CHECK(!viscous || parallel.comm == nullptr, InputError,
-             "the viscous grid sensitivities run on one rank");
   if (viscous) {
     check_viscous_adjoint_supported(g, params, "grid sensitivities");
   } else {
@@ -178,6 +176,10 @@ void add_residual_geometry_adjoint(const FlowGeometry& g, const ResidualParams& 
   }
   compute_residual<double>(g, live, q, r, ws, parallel);  // partitioned: the ghosts' ∇w from their owners
   const bool limited = second && params.reconstruction.limiter != Limiter::none;
+  const std::vector<Index>* global =
+      parallel.mesh != nullptr && parallel.mesh->local_to_global.size() == static_cast<std::size_t>(n)
+          ? &parallel.mesh->local_to_global
+          : nullptr;
 
   // ψ̃: the rows the fluxes reach (owned: each rank differentiates Σ_owned ψ_iᵀ R_i, and the
   // ranks' shares sum to ψᵀR once).
@@ -225,7 +227,19 @@ void add_residual_geometry_adjoint(const FlowGeometry& g, const ResidualParams& 
     // Rotating frame / moving grid: the face speed is held (its own grid dependence is the
     // caller's: flow/adjoint/rotor_shape_gradients.hpp, Eq. AR.10).
     const double vs = params.ale ? params.ale->edge_face_speeds[static_cast<std::size_t>(e)] : 0.0;
-    const Cons<D> f = roe(left, right, s, D(vs));
+    // F(w_L, w_R; S) = −F(w_R, w_L; −S) in value, but not in derivative where the flux is not
+    // differentiable: |λ| at λ = 0 (abs'(0) = +1, core/dual.hpp), the shear/entropy wave on a
+    // wall-parallel face of a no-slip wall (u = 0 at both ends and along the face). Evaluated in
+    // the orientation of increasing global node id, as on one rank (edges run from the lower
+    // index), so the subgradient picked there does not depend on the partition.
+    Cons<D> f;
+    if (global != nullptr && (*global)[static_cast<std::size_t>(i)] > (*global)[static_cast<std::size_t>(j)]) {
+      const std::array<D, 3> sn = {-1.0 * s[0], -1.0 * s[1], -1.0 * s[2]};
+      const Cons<D> fr = roe(right, left, sn, D(-vs));
+      for (int k = 0; k < 5; ++k) f[k] = -1.0 * fr[k];
+    } else {
+      f = roe(left, right, s, D(vs));
+    }
     D j_e(0.0);
     for (int k = 0; k < 5; ++k) j_e += lam[k] * f[k];
     for (int d = 0; d < 3; ++d) {
@@ -258,7 +272,7 @@ void add_residual_geometry_adjoint(const FlowGeometry& g, const ResidualParams& 
     for (int k = 0; k < 5; ++k) jb += w[5 * b.node + k] * f[k];
     for (int d = 0; d < 3; ++d) bar.boundary[ib][d] += jb.deriv(d);
   }
-  if (viscous) add_viscous_flux_geometry_adjoint(g, params, ws, w, bar);
+  if (viscous) add_viscous_flux_geometry_adjoint(g, params, ws, w, bar, parallel);
   if (second) {
     if (parallel.comm != nullptr) {  // transpose of the gradients' halo exchange
       grids::halo_accumulate(*parallel.comm, *parallel.mesh, gbar, 15);

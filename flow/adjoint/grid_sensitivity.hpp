@@ -44,8 +44,10 @@ struct GeometryAdjoint {
 /// Adds ψᵀ ∂R/∂(geometry) of the mean-flow residual at the state q (5 per node) to `bar`:
 /// Euler, and with params.viscous.enabled the viscous fluxes too (viscous_grid_sensitivity.hpp;
 /// `eddy_viscosity` per node, empty = laminar). InputError for what the grid sensitivities do
-/// not cover (a partitioned grid without its `parallel` context, viscous on several ranks).
-/// Collective on parallel.comm when given. The limiter is the one of q, held constant; with
+/// not cover (a partitioned grid without its `parallel` context). Collective on parallel.comm
+/// when given; partitioned, `eddy_viscosity` holds the ghosts' values too. The Roe edge flux is
+/// differentiated in the orientation of increasing global node id, as on one rank, so the
+/// subgradient at |u_n| = 0 (no-slip walls) is the same on every partition. The limiter is the one of q, held constant; with
 /// `frozen_limiter` (10 per edge) it is those values instead (a primal that froze its limiter
 /// and converged the frozen residual, e.g. the rotating-frame hover).
 void add_residual_geometry_adjoint(const FlowGeometry& g, const ResidualParams& params, std::span<const double> q,

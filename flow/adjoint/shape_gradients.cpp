@@ -48,7 +48,8 @@ std::vector<double> shape_tangent(FlowLinearSolver& solver, const grids::Mesh& m
 ShapeGradients viscous_shape_gradients(const grids::Mesh& mesh, const OutputContext& ctx, std::span<const double> q,
                                        const TurbulenceState* turbulence, const std::vector<OutputFunction>& functions,
                                        const std::vector<std::vector<double>>& adjoints,
-                                       const grids::shape::SurfaceToVolume& chain, std::span<const double> design) {
+                                       const grids::shape::SurfaceToVolume& chain, std::span<const double> design,
+                                       ParallelContext parallel) {
   RMDO_CHECK(adjoints.size() == functions.size(), InputError,
              "shape gradients: " << adjoints.size() << " adjoints for " << functions.size() << " functions");
   const auto n = static_cast<std::size_t>(ctx.geometry->n_nodes);
@@ -57,7 +58,7 @@ ShapeGradients viscous_shape_gradients(const grids::Mesh& mesh, const OutputCont
     RMDO_CHECK(adjoints[f].size() == (turbulence ? 6 : 5) * n, InputError,
                "shape gradients: adjoint of " << adjoints[f].size() << " entries for " << n << " nodes");
     out.sensitivity.push_back(
-        viscous_coordinate_sensitivity(mesh, functions[f], ctx, q, turbulence, adjoints[f]));
+        viscous_coordinate_sensitivity(mesh, functions[f], ctx, q, turbulence, adjoints[f], parallel));
     out.gradient.push_back(chain.gradient(design, out.sensitivity.back()));
   }
   return out;

@@ -41,10 +41,12 @@ std::vector<double> shape_tangent(FlowLinearSolver& solver, const grids::Mesh& m
 /// Viscous and RANS–SA runs (viscous_sensitivities.hpp): adjoints with 5 (laminar,
 /// `turbulence` null) or 6 entries per node ([ψ_Q | ψ_ν̃]); x̄_f adds the viscous fluxes, the
 /// skin friction and, with turbulence, the SA residual's grid sensitivity (Eqs. A.40–A.45).
+/// Laminar also partitioned (`parallel`, as shape_gradients); RANS–SA one rank.
 ShapeGradients viscous_shape_gradients(const grids::Mesh& mesh, const OutputContext& ctx, std::span<const double> q,
                                        const TurbulenceState* turbulence, const std::vector<OutputFunction>& functions,
                                        const std::vector<std::vector<double>>& adjoints,
-                                       const grids::shape::SurfaceToVolume& chain, std::span<const double> design);
+                                       const grids::shape::SurfaceToVolume& chain, std::span<const double> design,
+                                       ParallelContext parallel = {});
 
 /// df/dD_v of every function by the viscous tangent (one linear solve; laminar or RANS–SA).
 std::vector<double> viscous_shape_tangent(ViscousLinearSolver& solver, const grids::Mesh& mesh,

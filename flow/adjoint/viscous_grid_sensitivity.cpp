@@ -9,6 +9,7 @@
 #include "flow/flow_geometry_active.hpp"
 #include "flow/turbulence/sa_residual_impl.hpp"
 #include "flow/viscous_flux.hpp"
+#include "grids/halo.hpp"
 #include "grids/wall_distance_active.hpp"
 
 namespace rmdo::flow::adjoint {
@@ -43,7 +44,8 @@ void add_velocity_temperature_transpose(const std::vector<Prim<double>>& prim, c
 
 void add_viscous_flux_geometry_adjoint(const FlowGeometry& g, const ResidualParams& params,
                                        const ResidualWorkspace<double>& ws, std::span<const double> w,
-                                       GeometryAdjoint& bar) {
+                                       GeometryAdjoint& bar, ParallelContext parallel) {
+  if (parallel.comm != nullptr && parallel.comm->size() == 1) parallel = {};
   const auto n = static_cast<std::size_t>(g.n_nodes);
   const auto& vg = ws.viscous_gradient_values();
   RMDO_ASSERT(ws.prim.size() >= n && vg.size() >= 15 * n, "viscous grid sensitivity: residual workspace not filled");
@@ -104,6 +106,10 @@ void add_viscous_flux_geometry_adjoint(const FlowGeometry& g, const ResidualPara
   }
   std::vector<double> gbar(15 * n, 0.0);
   add_velocity_temperature_transpose(ws.prim, params.gas, vbar, gbar);
+  if (parallel.comm != nullptr) {  // transpose of the viscous gradients' halo exchange
+    grids::halo_accumulate(*parallel.comm, *parallel.mesh, gbar, 15);
+    std::fill(gbar.begin() + 15 * static_cast<std::ptrdiff_t>(g.n_owned), gbar.end(), 0.0);
+  }
   add_gradient_geometry_adjoint(g, viscous_gradient_method(params), ws.prim, vg, gbar, bar);
 }
 
@@ -116,7 +122,10 @@ void add_viscous_output_geometry_gradient(const OutputFunction& f, const OutputC
   // ∂f/∂(summed loads): f(C(loads)), C linear in the loads.
   using D6 = Dual<6>;
   const auto fs = ActiveFreestream<double>::from(rp.freestream);
-  const auto c = viscous_force_coefficients<double>(g, rp, prim, mu_t, fs, ctx.forces, 1.0);
+  auto c = viscous_force_coefficients<double>(g, rp, prim, mu_t, fs, ctx.forces, 1.0);
+  // Partitioned: each rank's loads are its owned wall entries'; the coefficients are linear in
+  // the loads, so the whole grid's are the sum of the ranks'.
+  if (ctx.comm != nullptr && ctx.comm->size() > 1) ctx.comm->all_reduce_sum(std::span<double>(c));
   std::array<D6, 6> cd, unit_loads;
   for (int k = 0; k < 6; ++k) {
     cd[k] = D6::variable(c[k], k);
@@ -260,14 +269,23 @@ void add_sa_geometry_adjoint(const grids::Mesh& mesh, const FlowGeometry& g, con
 
 std::vector<double> viscous_coordinate_sensitivity(const grids::Mesh& mesh, const OutputFunction& f,
                                                    const OutputContext& ctx, std::span<const double> q,
-                                                   const TurbulenceState* turbulence, std::span<const double> psi) {
+                                                   const TurbulenceState* turbulence, std::span<const double> psi,
+                                                   ParallelContext parallel) {
+  if (parallel.comm != nullptr && parallel.comm->size() == 1) parallel = {};
+  RMDO_CHECK(turbulence == nullptr || parallel.comm == nullptr, InputError,
+             "the RANS-SA grid sensitivities run on one rank (the laminar ones run partitioned)");
   const auto n = static_cast<std::size_t>(ctx.geometry->n_nodes);
   const auto mu_t = eddy_viscosity(ctx.residual, q, turbulence);
   GeometryAdjoint bar = GeometryAdjoint::zeros(*ctx.geometry);
-  add_residual_geometry_adjoint(*ctx.geometry, ctx.residual, q.first(5 * n), psi.first(5 * n), bar, mu_t);
+  add_residual_geometry_adjoint(*ctx.geometry, ctx.residual, q.first(5 * n), psi.first(5 * n), bar, mu_t, parallel);
   if (turbulence) add_sa_geometry_adjoint(mesh, *ctx.geometry, ctx.residual, *turbulence, q, psi.subspan(5 * n, n), bar);
   add_output_geometry_gradient(f, ctx, q.first(5 * n), bar, mu_t);
-  return geometry_to_coordinates(mesh, *ctx.geometry, bar);
+  auto xbar = geometry_to_coordinates(mesh, *ctx.geometry, bar);
+  if (parallel.comm != nullptr) {  // the ghosts' shares onto their owners, the totals back (coordinate_sensitivity)
+    grids::halo_accumulate(*parallel.comm, *parallel.mesh, xbar, 3);
+    grids::halo_exchange(*parallel.comm, *parallel.mesh, xbar, 3);
+  }
+  return xbar;
 }
 
 void viscous_residual_coordinate_tangent(const grids::Mesh& mesh, const OutputContext& ctx, std::span<const double> q,

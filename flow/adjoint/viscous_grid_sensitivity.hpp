@@ -16,7 +16,11 @@
 ///    gradients) and the wall distance, whose dependence on the node and on the corners of its
 ///    nearest wall triangle is that of the exact closest-point distance
 ///    (grids/wall_distance_active.hpp).
-/// Serial, like the Euler grid sensitivities.
+/// Laminar also on a partitioned grid (as the Euler grid sensitivities: each rank differentiates
+/// Σ_owned ψ_iᵀR_i, the ghosts' node-gradient adjoint is added onto their owners before the
+/// gradient operators' geometry transpose, the friction loads are summed over the ranks, and x̄
+/// of the ghosts onto their owners); the SA part runs on one rank (its wall distance reads the
+/// nearest wall triangle anywhere on the grid).
 #include <span>
 #include <vector>
 
@@ -29,13 +33,15 @@ namespace rmdo::flow::adjoint {
 
 /// Adds Σ w_iᵀ ∂R_i/∂(geometry) of the viscous mean-flow fluxes to `bar`: `ws` holds the
 /// primitives, viscous gradients and eddy viscosity of compute_residual at the state, `w` the
-/// adjoint with the strongly imposed rows zeroed (5 per node).
+/// adjoint with the strongly imposed rows zeroed (5 per node; partitioned: the owned rows, zero
+/// on ghosts, and `ws` from a compute_residual with `parallel`: the ghosts' gradients exchanged).
 void add_viscous_flux_geometry_adjoint(const FlowGeometry& g, const ResidualParams& params,
                                        const ResidualWorkspace<double>& ws, std::span<const double> w,
-                                       GeometryAdjoint& bar);
+                                       GeometryAdjoint& bar, ParallelContext parallel = {});
 
 /// Adds ∂f/∂(geometry) of the forces with skin friction (pressure and friction loads, moment
-/// arms) to `bar`; `eddy_viscosity` per node, empty for a laminar run.
+/// arms) to `bar`; `eddy_viscosity` per node, empty for a laminar run. Partitioned (ctx.comm):
+/// the coefficients f reads are the whole grid's, the kernels the owned wall entries'.
 void add_viscous_output_geometry_gradient(const OutputFunction& f, const OutputContext& ctx, std::span<const double> q,
                                           std::span<const double> eddy_viscosity, GeometryAdjoint& bar);
 
@@ -46,10 +52,13 @@ void add_sa_geometry_adjoint(const grids::Mesh& mesh, const FlowGeometry& g, con
                              std::span<const double> psi_nt, GeometryAdjoint& bar);
 
 /// x̄_f = ∂f/∂X + ψᵀ ∂R/∂X (3 per node) of a viscous run at (q, turbulence), ψ with 5 (laminar,
-/// `turbulence` null) or 6 entries per node ([ψ_Q | ψ_ν̃]).
+/// `turbulence` null) or 6 entries per node ([ψ_Q | ψ_ν̃]). Partitioned (`parallel`, laminar):
+/// every local entry holds the global x̄ (the ghosts' shares summed on their owners, then copied
+/// back), as coordinate_sensitivity.
 std::vector<double> viscous_coordinate_sensitivity(const grids::Mesh& mesh, const OutputFunction& f,
                                                    const OutputContext& ctx, std::span<const double> q,
-                                                   const TurbulenceState* turbulence, std::span<const double> psi);
+                                                   const TurbulenceState* turbulence, std::span<const double> psi,
+                                                   ParallelContext parallel = {});
 
 /// ∂R/∂X δX (5 or 6 per node) of a viscous run by the residual on Dual<1> coordinates.
 void viscous_residual_coordinate_tangent(const grids::Mesh& mesh, const OutputContext& ctx, std::span<const double> q,

@@ -93,11 +93,31 @@ target_link_libraries(mpi_adjoint_cli_rans_compare PRIVATE rotormdo::core GTest:
 target_compile_definitions(mpi_adjoint_cli_rans_compare PRIVATE RMDO_ADJOINT_CLI_DIR="${adjoint_cli_rans_dir}")
 add_test(NAME mpi.adjoint_cli_rans.compare COMMAND mpi_adjoint_cli_rans_compare)
 set_tests_properties(mpi.adjoint_cli_rans.compare PROPERTIES LABELS mpi FIXTURES_REQUIRED adjoint_cli_rans_runs)
+# Laminar [shape] (adjoint_cli_viscous_shape_case.toml: the same plate with an FFD box): the
+# partitioned viscous grid sensitivities and elasticity transpose, shape gradients on 1 and 3
+# ranks to 1e-10 relative (issue 4; measured 1.6e-13). ~3 s CPU a run.
+set(adjoint_cli_viscous_shape_dir ${CMAKE_CURRENT_BINARY_DIR}/adjoint_cli_viscous_shape)
+foreach(np 1 3)
+  add_test(NAME mpi.adjoint_cli_viscous_shape.np${np}
+           COMMAND ${RMDO_MPIEXEC} --allow-run-as-root --oversubscribe -np ${np} $<TARGET_FILE:rotormdo> adjoint
+                   ${CMAKE_CURRENT_SOURCE_DIR}/adjoint_cli_viscous_shape_case.toml
+                   --set grid.file=${adjoint_cli_laminar_dir}/plate.ugrid --output ${adjoint_cli_viscous_shape_dir}/np${np})
+  set_tests_properties(mpi.adjoint_cli_viscous_shape.np${np} PROPERTIES LABELS mpi PROCESSORS ${np} TIMEOUT 300
+                       FIXTURES_REQUIRED adjoint_cli_laminar_grid FIXTURES_SETUP adjoint_cli_viscous_shape_runs)
+endforeach()
+add_executable(mpi_adjoint_cli_viscous_shape_compare ${CMAKE_CURRENT_LIST_DIR}/test_adjoint_cli_compare.cpp)
+target_link_libraries(mpi_adjoint_cli_viscous_shape_compare PRIVATE rotormdo::core GTest::gtest_main)
+target_compile_definitions(mpi_adjoint_cli_viscous_shape_compare PRIVATE
+                           RMDO_ADJOINT_CLI_DIR="${adjoint_cli_viscous_shape_dir}" RMDO_ADJOINT_CLI_VARIABLES=4
+                           RMDO_ADJOINT_CLI_FUNCTIONS=2)
+add_test(NAME mpi.adjoint_cli_viscous_shape.compare COMMAND mpi_adjoint_cli_viscous_shape_compare)
+set_tests_properties(mpi.adjoint_cli_viscous_shape.compare PROPERTIES LABELS mpi
+                     FIXTURES_REQUIRED adjoint_cli_viscous_shape_runs)
 # What still needs one rank is refused before the grid is read, naming the key: [shape] on a
-# viscous case.
-add_test(NAME mpi.adjoint_cli_laminar.refuses_viscous_shape
+# RANS-SA case (the SA wall distance's grid sensitivity reads the nearest wall face anywhere).
+add_test(NAME mpi.adjoint_cli_rans.refuses_rans_shape
          COMMAND ${RMDO_MPIEXEC} --allow-run-as-root --oversubscribe -np 2 $<TARGET_FILE:rotormdo> adjoint
-                 ${CMAKE_CURRENT_SOURCE_DIR}/adjoint_cli_laminar_case.toml --set shape.type=ffd --set shape.patch=plate
-                 --set grid.file=${adjoint_cli_laminar_dir}/plate.ugrid --output ${adjoint_cli_laminar_dir}/shape)
-set_tests_properties(mpi.adjoint_cli_laminar.refuses_viscous_shape PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 120
-                     PASS_REGULAR_EXPRESSION "shape.type.*viscous shape gradients run on one rank")
+                 ${CMAKE_CURRENT_SOURCE_DIR}/adjoint_cli_rans_case.toml --set shape.type=ffd --set shape.patch=plate
+                 --set grid.file=${adjoint_cli_laminar_dir}/plate.ugrid --output ${adjoint_cli_rans_dir}/shape)
+set_tests_properties(mpi.adjoint_cli_rans.refuses_rans_shape PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 120
+                     PASS_REGULAR_EXPRESSION "shape.type.*RANS-SA shape gradients run on one rank")
