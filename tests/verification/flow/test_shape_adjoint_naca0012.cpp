@@ -1,7 +1,7 @@
 // Verification of the shape gradients (docs/verification.md, "Shape gradients"): on a small
 // NACA 0012 O-grid converged to machine level, dCL/dD, dCD/dD and dCM/dD for the twist and
-// three thickness and three camber Hicks–Henne bumps, and three FFD control-point
-// displacements, by the adjoint (ψᵀ ∂R/∂X kernel by kernel, then the elasticity transpose)
+// three thickness and three camber Hicks–Henne bumps, the chord scale and the sweep, and three
+// FFD control-point displacements, by the adjoint (ψᵀ ∂R/∂X kernel by kernel, then the elasticity transpose)
 // against the complex step of the whole solver (complex shape → complex elasticity solve →
 // complex residual driven to convergence), ≤ 1e-8 relative, and against the tangent
 // (dual consistency), ≤ 1e-10. About 70 s on a loaded 2-core machine (the complex solves), so
@@ -72,7 +72,11 @@ class ShapeAdjointNaca0012 : public ::testing::Test {
   static void TearDownTestSuite() { c_.reset(); }
   static std::unique_ptr<Converged> c_;
 
-  void run(const gs::ShapeSpec& spec, const std::vector<std::string>& names) {
+  // `floor`: a derivative is compared relative to max(|its value|, floor × the largest of the
+  // functions' derivatives w.r.t. the same variable) (0: plainly relative); `cs_orders`: the
+  // drop of the complex solve's imaginary residual that counts as converged.
+  void run(const gs::ShapeSpec& spec, const std::vector<std::string>& names, double floor = 0.0,
+           double cs_orders = 12.0) {
     ASSERT_GE(c_->orders, 10.0);
     const gs::ShapeParameterisation shape(c_->mesh, spec);
     grids::deformation::DeformationSolverParams dp;
@@ -89,6 +93,7 @@ class ShapeAdjointNaca0012 : public ::testing::Test {
       const int v = shape.index_of(name);
       std::vector<C> dc(d.begin(), d.end());
       ComplexStepParams cp;
+      cp.imaginary_drop_orders = cs_orders;
       dc[static_cast<std::size_t>(v)] += C(0.0, cp.step);
       const auto xc = chain.coordinates(std::span<const C>(dc));
       const auto cs = complex_step_coordinate_derivatives(c_->ctx, c_->mesh, xc, c_->q, fns, cp);
@@ -96,10 +101,12 @@ class ShapeAdjointNaca0012 : public ::testing::Test {
       LinearSolveResult ts;
       const auto tan = shape_tangent(solver, c_->mesh, c_->ctx, c_->q, fns, chain, d, v, &ts);
       EXPECT_TRUE(ts.converged);
+      double largest = 0.0;
+      for (std::size_t k = 0; k < fns.size(); ++k) largest = std::max(largest, std::abs(cs.derivative[k]));
       for (std::size_t k = 0; k < fns.size(); ++k) {
         const double a = sg.gradient[k][static_cast<std::size_t>(v)];
-        const double rel_cs = std::abs(a - cs.derivative[k]) / std::abs(cs.derivative[k]);
-        const double rel_tan = std::abs(a - tan[k]) / std::abs(tan[k]);
+        const double rel_cs = std::abs(a - cs.derivative[k]) / std::max(std::abs(cs.derivative[k]), floor * largest);
+        const double rel_tan = std::abs(a - tan[k]) / std::max(std::abs(tan[k]), floor * largest);
         std::printf("d%s/d%-22s adjoint %+.12e  cs %+.12e (%.1e)  tangent %+.12e (%.1e)\n", fns[k].name.c_str(),
                     name.c_str(), a, cs.derivative[k], rel_cs, tan[k], rel_tan);
         // Both exact; they differ by the convergence of the linear solves (flow ≥ 10 orders,
@@ -118,6 +125,21 @@ TEST_F(ShapeAdjointNaca0012, SlowTwistThicknessAndCamberBumps) {
   spec.section.n_bumps = 3;
   run(spec, {"shape:twist:1", "shape:thickness:1:1", "shape:thickness:1:2", "shape:thickness:1:3",
              "shape:camber:1:1", "shape:camber:1:2", "shape:camber:1:3"});
+}
+
+// The optional chord scale and sweep (docs/theory.md SH.11–SH.12) through the same chain: the
+// airfoil scaled about its quarter chord, and shifted along the chord. The shift leaves CL and
+// CD all but unchanged (dCL/dΔ, dCD/dΔ are 1.1e-3 and 5e-5 of dCM/dΔ = −0.116) while the solves'
+// errors are absolute (~1e-14), so each derivative is compared relative to at least 1 % of the
+// largest one of the same variable; the complex solve of the sweep, whose imaginary part moves
+// the whole grid, stalls at 11.6 orders of its imaginary residual (measured), so 11 count.
+TEST_F(ShapeAdjointNaca0012, SlowChordScaleAndSweep) {
+  gs::ShapeSpec spec;
+  spec.patches = {"airfoil"};
+  spec.section.n_bumps = 1;
+  spec.section.chord = true;
+  spec.section.sweep = true;
+  run(spec, {"shape:chord:1", "shape:sweep:1"}, 1e-2, 11.0);
 }
 
 TEST_F(ShapeAdjointNaca0012, SlowFfdControlPoints) {
