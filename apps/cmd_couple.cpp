@@ -322,11 +322,16 @@ void run_loose(const CoupleArgs& args, ExitStatus& status) {
   ap.density = rho;
   ap.speed_of_sound = a_inf;
   ap.r_over_R = r_out;
-  const auto airloads = rc::airloads_output(stations, res.last_cfd.airloads, res.last_trim.lifting_line, ap);
-  write_file_atomic(dir / "airloads.csv", airloads.azimuthal_csv);
-  write_file_atomic(dir / "airloads_radial.csv", airloads.radial_csv);
-  line_plot(airloads.radial_plot).write(dir / "airloads.png");
-  if (res.last_cfd.airloads.n_psi > 1) line_plot(airloads.azimuth_plot).write(dir / "airloads_psi.png");  // forward flight: M²C_n vs ψ
+  // No CFD ran when the iteration-0 (CA-alone) trim failed: the run reports that trim, without
+  // airloads or CFD forces.
+  const bool have_cfd = res.last_cfd.airloads.n_stations > 0;
+  if (have_cfd) {
+    const auto airloads = rc::airloads_output(stations, res.last_cfd.airloads, res.last_trim.lifting_line, ap);
+    write_file_atomic(dir / "airloads.csv", airloads.azimuthal_csv);
+    write_file_atomic(dir / "airloads_radial.csv", airloads.radial_csv);
+    line_plot(airloads.radial_plot).write(dir / "airloads.png");
+    if (res.last_cfd.airloads.n_psi > 1) line_plot(airloads.azimuth_plot).write(dir / "airloads_psi.png");  // forward flight: M²C_n vs ψ
+  }
   std::vector<PlotSeries> conv(2);
   for (const auto& it : iterations) {
     conv[0].x.push_back(it.iteration);
@@ -355,13 +360,15 @@ void run_loose(const CoupleArgs& args, ExitStatus& status) {
   }
   summary.iterations = static_cast<std::int64_t>(res.history.size()) - 1;
   const auto& f = res.last_cfd.coefficients;
-  summary.forces["CT"] = f.ct;
-  summary.forces["CQ"] = f.cp;
-  summary.forces["CP"] = f.cp;
-  summary.forces["FM"] = f.fm;
-  summary.forces["CMX"] = f.cmx;
-  summary.forces["CMY"] = f.cmy;
-  if (sigma > 0.0) summary.forces["CT_over_sigma"] = f.ct / sigma;
+  if (have_cfd) {
+    summary.forces["CT"] = f.ct;
+    summary.forces["CQ"] = f.cp;
+    summary.forces["CP"] = f.cp;
+    summary.forces["FM"] = f.fm;
+    summary.forces["CMX"] = f.cmx;
+    summary.forces["CMY"] = f.cmy;
+    if (sigma > 0.0) summary.forces["CT_over_sigma"] = f.ct / sigma;
+  }
   summary.forces["CA_CT"] = res.last_trim.coefficients.ct;
   summary.forces["CA_CMX"] = res.last_trim.coefficients.cmx;
   summary.forces["CA_CMY"] = res.last_trim.coefficients.cmy;
@@ -387,10 +394,16 @@ void run_loose(const CoupleArgs& args, ExitStatus& status) {
     std::cout << "loose coupling NOT converged: the CA TRIM of iteration " << res.failed_trim_iteration
               << " failed (max |C - C*| " << res.last_trim.residual << ", tolerance " << tp.tolerance << ": "
               << res.last_trim.stop_reason << "); its best controls below\n";
-  std::cout << (res.converged ? "loose coupling converged" : "loose coupling NOT converged") << " after "
-            << summary.iterations << " CFD/CA exchanges: theta0 " << res.last_trim.controls[0] << " deg, CT " << f.ct
-            << ", CP " << f.cp << ", FM " << f.fm << ", CMX " << f.cmx << ", CMY " << f.cmy << "\n";
-  std::cout << "summary, history, airloads and plots written to " << dir.string() << " (airloads.png, coupling.png)\n";
+  if (!have_cfd) {
+    std::cout << "loose coupling NOT converged: no CFD solve ran (the CA-alone trim failed); theta0 "
+              << res.last_trim.controls[0] << " deg\n";
+    std::cout << "summary, history and coupling.png written to " << dir.string() << "\n";
+  } else {
+    std::cout << (res.converged ? "loose coupling converged" : "loose coupling NOT converged") << " after "
+              << summary.iterations << " CFD/CA exchanges: theta0 " << res.last_trim.controls[0] << " deg, CT " << f.ct
+              << ", CP " << f.cp << ", FM " << f.fm << ", CMX " << f.cmx << ", CMY " << f.cmy << "\n";
+    std::cout << "summary, history, airloads and plots written to " << dir.string() << " (airloads.png, coupling.png)\n";
+  }
   status.code = exit_code_for(summary.status);
 }
 

@@ -119,4 +119,24 @@ TEST(CoupleGridSettings, HoverRoleDeformsWithTheCasesTolerance) {
   EXPECT_NEAR(s.probes.at("min_volume_ratio"), g.at(0, "min_volume_ratio"), 1e-9);  // CSV and JSON print digits
 }
 
+// A CA-alone trim that misses its tolerance (one trim iteration allowed) stops the run before any
+// CFD solve: exit 1, summary status failed with the trim's probes, no airloads and no CFD forces,
+// and the terminal says that the trim failed. Before, the airloads output threw on the empty CFD
+// table ("CFD table 1x0") and the run ended with exit 2 as if the input were bad.
+TEST(CoupleGridSettings, FailedCaAloneTrimReportsTheTrimWithoutAirloads) {
+  const auto out = fresh_dir("couple_failed_trim0");
+  const auto r = run_rotormdo("couple " + tiny_case + " --mode loose --output " + out.string() + " --set grid.file=" +
+                              tiny_grid().string() + " --set coupling.trim_iterations=1");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("the CA TRIM of iteration 0 failed"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("no CFD solve ran"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out / "airloads.csv"));
+  const auto s = rmdo::read_summary(out / "summary.json");
+  EXPECT_EQ(s.status, rmdo::RunStatus::failed);
+  EXPECT_EQ(s.probes.at("trim_failed_iteration"), 0.0);
+  EXPECT_GT(s.probes.at("trim_residual"), 0.0);
+  EXPECT_EQ(s.forces.count("CT"), 0u);
+  EXPECT_EQ(s.forces.count("CA_CT"), 1u);
+}
+
 }  // namespace
