@@ -17,6 +17,24 @@ target_compile_definitions(mpi_adjoint_cli_compare PRIVATE RMDO_ADJOINT_CLI_DIR=
 add_test(NAME mpi.adjoint_cli.compare COMMAND mpi_adjoint_cli_compare)
 set_tests_properties(mpi.adjoint_cli.compare PROPERTIES LABELS mpi FIXTURES_REQUIRED adjoint_cli_runs)
 
+# Probe output functions (adjoint_cli_probe_case.toml: cp at the leading-edge node, a composite
+# of a Mach probe and CL) on 1 and 3 ranks, gradients to 1e-10 relative (issue 4).
+set(adjoint_cli_probe_dir ${CMAKE_CURRENT_BINARY_DIR}/adjoint_cli_probe)
+foreach(np 1 3)
+  add_test(NAME mpi.adjoint_cli_probe.np${np}
+           COMMAND ${RMDO_MPIEXEC} --allow-run-as-root --oversubscribe -np ${np} $<TARGET_FILE:rotormdo> adjoint
+                   ${CMAKE_CURRENT_SOURCE_DIR}/adjoint_cli_probe_case.toml
+                   --set grid.file=${CMAKE_CURRENT_BINARY_DIR}/flow_cli/naca32.ugrid --output ${adjoint_cli_probe_dir}/np${np})
+  set_tests_properties(mpi.adjoint_cli_probe.np${np} PROPERTIES LABELS mpi PROCESSORS ${np} TIMEOUT 300
+                       FIXTURES_REQUIRED flow_cli_grid FIXTURES_SETUP adjoint_cli_probe_runs)
+endforeach()
+add_executable(mpi_adjoint_cli_probe_compare ${CMAKE_CURRENT_LIST_DIR}/test_adjoint_cli_compare.cpp)
+target_link_libraries(mpi_adjoint_cli_probe_compare PRIVATE rotormdo::core GTest::gtest_main)
+target_compile_definitions(mpi_adjoint_cli_probe_compare PRIVATE RMDO_ADJOINT_CLI_DIR="${adjoint_cli_probe_dir}"
+                           RMDO_ADJOINT_CLI_FUNCTIONS=2)
+add_test(NAME mpi.adjoint_cli_probe.compare COMMAND mpi_adjoint_cli_probe_compare)
+set_tests_properties(mpi.adjoint_cli_probe.compare PROPERTIES LABELS mpi FIXTURES_REQUIRED adjoint_cli_probe_runs)
+
 # The same with [shape] (adjoint_cli_shape_case.toml): the grid sensitivities ψᵀ∂R/∂X + ∂f/∂X
 # and the elasticity transpose on the partitioned grid, shape gradients on 1 and 3 ranks to
 # 1e-10 relative (issue 4). Section variables (twist, thickness, camber) with least-squares
