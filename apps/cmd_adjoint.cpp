@@ -191,6 +191,10 @@ void run_adjoint(const AdjointArgs& args, ExitStatus& status) {
                  << ": [adjoint] preconditioner = 'ilu0' is for the Euler adjoint; the viscous and RANS adjoints "
                     "use the point-implicit sweeps (set 'point-implicit' or leave the key out)");
   check_case_supported(cfg, c, comm);
+  RMDO_CHECK(!c.rotating_frame || c.restart.read.empty(), InputError,
+             cfg.where("restart.read") << ": a rotating-frame `rotormdo adjoint` runs its primal from the free stream "
+                                          "(the restart is read by the steady fixed-frame path only); leave [restart] "
+                                          "read out");
   if (c.rotating_frame) {  // hover in the rotating frame, rotor functions: apps/cmd_adjoint_rotor.cpp
     run_rotor_adjoint(cfg, c, command_line(args), args.case_file, status);
     return;

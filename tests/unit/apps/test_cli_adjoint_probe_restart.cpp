@@ -2,7 +2,8 @@
 // probe = an [[output.probe]] name) and [restart] read = a `rotormdo flow` restart: the probe
 // function's value is the flow run's probe value, the restarted adjoint's gradients equal the
 // from-scratch ones (1e-10) with fewer primal iterations, and the refusals (exit 2, naming the
-// key): a restart of another free stream or another grid, an undeclared probe, a probe quantity
+// key): a restart of another free stream or another grid, a restart on a rotating-frame case,
+// an undeclared probe, a probe quantity
 // the adjoint does not differentiate, a probe key without coefficient = 'probe'.
 #include <cmath>
 #include <fstream>
@@ -104,6 +105,15 @@ TEST(CliAdjointProbeRestart, ProbeFunctionsAndRestartFromAFlowRun) {
                                "--name g2 --output " + dir.string());
   ASSERT_EQ(g2.exit_code, 0) << g2.output;
   expect_refused(dir, "other_grid", case_text("g2.ugrid", ""), restart, {"--set restart.read=", "432 rows, the grid has 360 nodes"});
+  {  // the rotating-frame path does not read restarts: refused, not ignored
+    const auto r = run_rotormdo("adjoint " + std::string(RMDO_SOURCE_DIR) +
+                                "/cases/caradonna-tung/theta08-mtip0.439-adjoint.toml" + restart + " --output " +
+                                (dir / "rotor").string());
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("a rotating-frame `rotormdo adjoint` runs its primal from the free stream"),
+              std::string::npos)
+        << r.output;
+  }
   expect_refused(dir, "no_probe",
                  case_text("g.ugrid", "[[adjoint.function]]\nname = \"x\"\ncoefficient = \"probe\"\nprobe = \"nope\"\n"),
                  "", {"probe = 'nope'", "no [[output.probe]] of that name"});
