@@ -412,9 +412,15 @@ void ConfigBuilder::ingest_override(const std::string& arg) {
   if (eq == std::string::npos || dot == std::string::npos) {
     std::string text = where + "expected section.key=value";
     const std::string name = dot == std::string::npos ? key : key.substr(dot + 1);
-    if (auto owners = schema_->sections_with_key(name); !owners.empty()) {
-      text += "; did you mean --set " + owners.front() + "." + name + "=" + (raw.empty() ? "VALUE" : raw) + "?";
-    }
+    const std::string value = raw.empty() ? "VALUE" : raw;
+    auto owners = schema_->sections_with_key(name);
+    // A section that was named and owns the key is the one meant; otherwise every section that
+    // has a key of that name is a candidate (solver.cfl_max and turbulence.cfl_max both exist).
+    if (dot != std::string::npos && std::find(owners.begin(), owners.end(), key.substr(0, dot)) != owners.end())
+      owners = {key.substr(0, dot)};
+    for (std::size_t i = 0; i < owners.size(); ++i)
+      text += (i == 0 ? "; did you mean --set " : " or --set ") + owners[i] + "." + name + "=" + value;
+    if (!owners.empty()) text += "?";
     problem(1, 0, text);
     return;
   }

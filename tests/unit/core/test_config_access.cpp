@@ -126,7 +126,8 @@ TEST(ConfigOverrides, EveryBadOverrideIsReported) {
   EXPECT_EQ(override_error({"solvr.cfl_max=5"}),
             "--set solvr.cfl_max=5: unknown section [solvr]; did you mean --set solver.cfl_max=5?");
   EXPECT_EQ(override_error({"cfl_max=5"}),
-            "--set cfl_max=5: expected section.key=value; did you mean --set solver.cfl_max=5?");
+            "--set cfl_max=5: expected section.key=value; did you mean --set turbulence.cfl_max=5 or --set "
+            "solver.cfl_max=5?");
   EXPECT_EQ(override_error({"solver.cfl_max"}),
             "--set solver.cfl_max: expected section.key=value; did you mean --set solver.cfl_max=VALUE?");
   EXPECT_EQ(override_error({"solver.iterations=many"}),
