@@ -5,8 +5,8 @@
 // Blade 1 carries the section parameterisation of grids/shape (twist at three radial stations
 // about the pitch axis, thickness and camber bumps) and blade 2 follows as its rigid copy
 // (rotated 180° about the shaft: every blade changes alike, as `rotormdo adjoint` sets it up);
-// the reference-grid elasticity carries the surface change into the volume. dC_T, dC_Q, dFM, dC_MX, dC_MY w.r.t. one twist, one thickness
-// and one camber variable by the adjoint against the complex step of the whole pipeline
+// the reference-grid elasticity carries the surface change into the volume. dC_T, dC_Q, dFM, dC_MX, dC_MY w.r.t. one twist, one thickness,
+// one camber, one chord-scale and one sweep variable by the adjoint against the complex step of the whole pipeline
 // (complex design → complex elasticity solve → complex metrics, face speeds, source volumes and
 // loads → complex rotating-frame solve) (≤ 1e-8) and the tangent (≤ 1e-10).
 #include <gtest/gtest.h>
@@ -98,6 +98,8 @@ grids::shape::ShapeSpec blade_shape(const grids::Mesh& mesh, bool all_blades) {
   s.section.chord_direction = {0.0, -1.0, 0.0};  // ccw: the leading edge faces +y
   s.section.stations = {0.2286, 0.6858, 1.143};  // r/R 0.2, 0.6, 1.0
   s.section.n_bumps = 2;
+  s.section.chord = true;  // chord scale and sweep at the same stations (SH.11–SH.12)
+  s.section.sweep = true;
   return s;
 }
 
@@ -148,7 +150,8 @@ TEST(RotorShapeAdjoint, SlowBladeShapeGradientsMatchComplexStepAndTangent) {
                   sg.gradient[k][static_cast<std::size_t>(v)] / sg1.gradient[k][static_cast<std::size_t>(v)]);
 
   // Tangents first (one linear solve each), then the complex steps (~5000 iterations each).
-  const std::vector<std::string> names = {"shape:twist:2", "shape:thickness:2:1", "shape:camber:3:2"};
+  const std::vector<std::string> names = {"shape:twist:2", "shape:thickness:2:1", "shape:camber:3:2", "shape:chord:2",
+                                          "shape:sweep:3"};
   for (const auto& name : names) {
     const int v = shape.index_of(name);
     LinearSolveResult ts;
