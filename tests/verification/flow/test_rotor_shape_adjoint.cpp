@@ -5,8 +5,8 @@
 // Blade 1 carries the section parameterisation of grids/shape (twist at three radial stations
 // about the pitch axis, thickness and camber bumps) and blade 2 follows as its rigid copy
 // (rotated 180° about the shaft: every blade changes alike, as `rotormdo adjoint` sets it up);
-// the reference-grid elasticity carries the surface change into the volume. dC_T, dC_Q, dFM, dC_MX, dC_MY w.r.t. one twist, one thickness,
-// one camber, one chord-scale and one sweep variable by the adjoint against the complex step of the whole pipeline
+// the reference-grid elasticity carries the surface change into the volume. dC_T, dC_Q, dFM, dC_MX, dC_MY w.r.t. the three twist
+// stations, one thickness, one camber, one chord-scale and one sweep variable by the adjoint against the complex step of the whole pipeline
 // (complex design → complex elasticity solve → complex metrics, face speeds, source volumes and
 // loads → complex rotating-frame solve) (≤ 1e-8) and the tangent (≤ 1e-10).
 #include <gtest/gtest.h>
@@ -150,8 +150,9 @@ TEST(RotorShapeAdjoint, SlowBladeShapeGradientsMatchComplexStepAndTangent) {
                   sg.gradient[k][static_cast<std::size_t>(v)] / sg1.gradient[k][static_cast<std::size_t>(v)]);
 
   // Tangents first (one linear solve each), then the complex steps (~5000 iterations each).
-  const std::vector<std::string> names = {"shape:twist:2", "shape:thickness:2:1", "shape:camber:3:2", "shape:chord:2",
-                                          "shape:sweep:3"};
+  // All three twist stations (issue 4: three shape variables of each kind), then one of each other kind.
+  const std::vector<std::string> names = {"shape:twist:1",       "shape:twist:2",    "shape:twist:3", "shape:thickness:2:1",
+                                          "shape:camber:3:2", "shape:chord:2", "shape:sweep:3"};
   for (const auto& name : names) {
     const int v = shape.index_of(name);
     LinearSolveResult ts;
