@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/run_summary.hpp"
+#include "regression/apps/couple_cli_support.hpp"
 #include "unit/apps/cli_runner.hpp"
 
 namespace {
@@ -26,42 +27,12 @@ using rmdo::test::run_rotormdo;
 const std::string src = RMDO_SOURCE_DIR;
 const std::string tiny_case = src + "/cases/uh60a/hover-c9605-tiny.toml";
 
+using Csv = rmdo::test::NumericCsv;
+using rmdo::test::read_numeric_csv;
+
 const fs::path& tiny_grid() {
-  static const fs::path grid = [] {
-    const auto dir = fresh_dir("couple_grid_settings_grid");
-    const auto r = run_rotormdo("grid rotor " + src + "/cases/uh60a/rotor.toml --preset tiny --no-vtu --output " +
-                                dir.string());
-    EXPECT_EQ(r.exit_code, 0) << r.output;
-    return dir / "uh60a.lb8.ugrid";
-  }();
+  static const fs::path grid = rmdo::test::generate_tiny_uh60a_grid("couple_grid_settings_grid");
   return grid;
-}
-
-// A CSV file as a header and rows of numbers.
-struct Csv {
-  std::vector<std::string> columns;
-  std::vector<std::vector<double>> rows;
-  double at(std::size_t row, const std::string& col) const {
-    for (std::size_t c = 0; c < columns.size(); ++c)
-      if (columns[c] == col) return rows.at(row).at(c);
-    ADD_FAILURE() << "no column " << col;
-    return std::nan("");
-  }
-};
-
-Csv read_csv(const fs::path& p) {
-  std::ifstream in(p);
-  EXPECT_TRUE(in.good()) << p;
-  Csv t;
-  std::string line;
-  std::getline(in, line);
-  for (std::stringstream ss(line); std::getline(ss, line, ',');) t.columns.push_back(line);
-  while (std::getline(in, line)) {
-    std::vector<double> row;
-    for (std::stringstream ss(line); std::getline(ss, line, ',');) row.push_back(std::stod(line));
-    t.rows.push_back(row);
-  }
-  return t;
 }
 
 // One tight step; returns history.csv.
@@ -71,7 +42,7 @@ Csv tight_step(const std::string& name, const std::string& extra) {
                               tiny_grid().string() +
                               " --set time.steps=1 --set time.step_deg=30 --set time.subiterations=2 " + extra);
   EXPECT_EQ(r.exit_code, 0) << r.output;
-  return read_csv(out / "history.csv");
+  return read_numeric_csv(out / "history.csv");
 }
 
 TEST(CoupleGridSettings, TightRoleDeformsWithTheCasesToleranceAndStiffness) {
@@ -102,7 +73,7 @@ TEST(CoupleGridSettings, HoverRoleDeformsWithTheCasesTolerance) {
                               " --set motion.deformation_tolerance=1e-2");
   ASSERT_NE(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("exchange 1: grid deformation"), std::string::npos) << r.output;
-  const auto g = read_csv(out / "grid_history.csv");
+  const auto g = read_numeric_csv(out / "grid_history.csv");
   ASSERT_EQ(g.rows.size(), 1u) << "one row per exchange";
   EXPECT_EQ(g.at(0, "CoupIt"), 1.0);
   // With the default 1e-6 the solve would go on below 1e-6; with the case's 1e-2 it stops

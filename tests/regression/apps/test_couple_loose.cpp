@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/run_summary.hpp"
+#include "regression/apps/couple_cli_support.hpp"
 #include "unit/apps/cli_runner.hpp"
 
 namespace {
@@ -27,42 +28,12 @@ const std::string tiny_case = src + "/cases/uh60a/hover-c9605-tiny.toml";
 constexpr double sigma = 0.0826;   // 4 c / (pi R), cases/uh60a/README.md
 constexpr double target = 0.07;    // C_T/sigma of C9605
 
+using History = rmdo::test::NumericCsv;  // history.csv as rows of numbers under its header
+using rmdo::test::read_numeric_csv;
+
 const fs::path& tiny_grid() {
-  static const fs::path grid = [] {
-    const auto dir = fresh_dir("couple_loose_grid");
-    const auto r = run_rotormdo("grid rotor " + src + "/cases/uh60a/rotor.toml --preset tiny --no-vtu --output " +
-                                dir.string());
-    EXPECT_EQ(r.exit_code, 0) << r.output;
-    return dir / "uh60a.lb8.ugrid";
-  }();
+  static const fs::path grid = rmdo::test::generate_tiny_uh60a_grid("couple_loose_grid");
   return grid;
-}
-
-// history.csv as rows of numbers under its header.
-struct History {
-  std::vector<std::string> columns;
-  std::vector<std::vector<double>> rows;
-  double at(std::size_t row, const std::string& col) const {
-    for (std::size_t c = 0; c < columns.size(); ++c)
-      if (columns[c] == col) return rows.at(row).at(c);
-    ADD_FAILURE() << "no column " << col;
-    return std::nan("");
-  }
-};
-
-History read_history(const fs::path& p) {
-  std::ifstream in(p);
-  History h;
-  std::string line;
-  std::getline(in, line);
-  for (std::stringstream ss(line); std::getline(ss, line, ',');) h.columns.push_back(line);
-  while (std::getline(in, line)) {
-    std::vector<double> row;
-    std::stringstream ss(line);
-    for (std::string cell; std::getline(ss, cell, ',');) row.push_back(std::stod(cell));
-    h.rows.push_back(row);
-  }
-  return h;
 }
 
 std::string loose_args(const fs::path& out, const std::string& extra = "") {
@@ -86,7 +57,7 @@ TEST(CoupleLoose, SlowTinyHoverTrimConvergesToTheTargetThrust) {
   EXPECT_NE(r.output.find("loose coupling converged"), std::string::npos) << r.output;
   const auto s = rmdo::read_summary(out / "summary.json");
   EXPECT_EQ(s.status, rmdo::RunStatus::converged);
-  const History h = read_history(out / "history.csv");
+  const History h = read_numeric_csv(out / "history.csv");
   ASSERT_GE(h.rows.size(), 3u);  // k = 0 and at least two exchanges (the thrust test needs two)
   const std::size_t last = h.rows.size() - 1;
   EXPECT_LT(h.at(last, "dtheta_deg"), 0.001);

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/run_summary.hpp"
+#include "regression/apps/couple_cli_support.hpp"
 #include "unit/apps/cli_runner.hpp"
 
 namespace {
@@ -34,13 +35,7 @@ std::vector<std::string> lines_of(const fs::path& p) {
 }
 
 const fs::path& tiny_grid() {
-  static const fs::path grid = [] {
-    const auto dir = fresh_dir("couple_tight_grid");
-    const auto r = run_rotormdo("grid rotor " + src + "/cases/uh60a/rotor.toml --preset tiny --no-vtu --output " +
-                                dir.string());
-    EXPECT_EQ(r.exit_code, 0) << r.output;
-    return dir / "uh60a.lb8.ugrid";
-  }();
+  static const fs::path grid = rmdo::test::generate_tiny_uh60a_grid("couple_tight_grid");
   return grid;
 }
 
