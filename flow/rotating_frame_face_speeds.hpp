@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/errors.hpp"
+#include "flow/boundary_face_lookup.hpp"
 #include "flow/flow_geometry.hpp"
 #include "grids/dual_metrics.hpp"
 #include "grids/edges.hpp"
@@ -93,15 +94,12 @@ void face_corner_speeds(const FlowGeometry& g, const Index* nodes, int n, int pa
                         const TriangleSpeed& speed, Sink&& sink) {
   const P3<S> fc = mean(xf, identity.data(), n);
   for (int k = 0; k < n; ++k) {
-    const auto it = std::lower_bound(g.boundary.begin(), g.boundary.end(), std::pair<Index, int>{nodes[k], patch},
-                                     [](const BoundaryNodeFace& b, const std::pair<Index, int>& key) {
-                                       return b.node < key.first || (b.node == key.first && b.patch < key.second);
-                                     });
-    if (it == g.boundary.end() || it->node != nodes[k] || it->patch != patch) continue;  // not owned
+    const auto entry = find_boundary_face(g, nodes[k], patch);
+    if (!entry) continue;  // not owned
     const auto kk = static_cast<std::size_t>(k), kn = static_cast<std::size_t>((k + 1) % n),
                kp = static_cast<std::size_t>((k + n - 1) % n);
     const P3<S> next = midpoint(xf[kk], xf[kn]), prev = midpoint(xf[kp], xf[kk]);
-    sink(static_cast<std::size_t>(it - g.boundary.begin()), speed(xf[kk], next, fc) + speed(xf[kk], fc, prev));
+    sink(*entry, speed(xf[kk], next, fc) + speed(xf[kk], fc, prev));
   }
 }
 

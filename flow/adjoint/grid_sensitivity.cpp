@@ -8,6 +8,7 @@
 #include "flow/adjoint/viscous_grid_sensitivity.hpp"
 #include "flow/adjoint/viscous_sensitivities.hpp"
 #include "flow/boundary_conditions.hpp"
+#include "flow/boundary_face_lookup.hpp"
 #include "flow/flow_geometry_active.hpp"
 #include "grids/halo.hpp"
 #include "grids/dual_metrics_impl.hpp"
@@ -22,12 +23,9 @@ bool masked(const FlowGeometry& g, Index i, int k) {
 
 /// Index into g.boundary of (node, patch) (sorted by node, then patch).
 std::size_t boundary_index(const FlowGeometry& g, Index node, int patch) {
-  const auto it = std::lower_bound(g.boundary.begin(), g.boundary.end(), std::pair{node, patch},
-                                   [](const BoundaryNodeFace& b, const std::pair<Index, int>& key) {
-                                     return b.node != key.first ? b.node < key.first : b.patch < key.second;
-                                   });
-  RMDO_ASSERT(it != g.boundary.end() && it->node == node && it->patch == patch, "boundary face not found");
-  return static_cast<std::size_t>(it - g.boundary.begin());
+  const auto entry = find_boundary_face(g, node, patch);
+  RMDO_ASSERT(entry.has_value(), "boundary face not found");
+  return *entry;
 }
 
 std::vector<int> patch_of_tag(const grids::Mesh& mesh) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/errors.hpp"
+#include "flow/boundary_face_lookup.hpp"
 #include "grids/edges.hpp"
 
 namespace rmdo::flow {
@@ -97,16 +98,13 @@ SweptVolumes compute_swept_volumes(const grids::Mesh& mesh, const FlowGeometry& 
     }
     const Point fa = mean(xa, identity.data(), n), fb = mean(xb, identity.data(), n);
     for (int k = 0; k < n; ++k) {
-      const auto it = std::lower_bound(g.boundary.begin(), g.boundary.end(), std::pair<Index, int>{nodes[k], patch},
-                                       [](const BoundaryNodeFace& b, const std::pair<Index, int>& key) {
-                                         return b.node < key.first || (b.node == key.first && b.patch < key.second);
-                                       });
-      if (it == g.boundary.end() || it->node != nodes[k] || it->patch != patch) continue;  // not owned
+      const auto entry = find_boundary_face(g, nodes[k], patch);
+      if (!entry) continue;  // not owned
       const auto kk = static_cast<std::size_t>(k), kn = static_cast<std::size_t>((k + 1) % n),
                  kp = static_cast<std::size_t>((k + n - 1) % n);
       const Point na = lerp(xa[kk], xa[kn]), nb = lerp(xb[kk], xb[kn]);
       const Point pa = lerp(xa[kp], xa[kk]), pb = lerp(xb[kp], xb[kk]);
-      w.boundary[static_cast<std::size_t>(it - g.boundary.begin())] +=
+      w.boundary[*entry] +=
           swept_triangle_volume(xa[kk], na, fa, xb[kk], nb, fb) + swept_triangle_volume(xa[kk], fa, pa, xb[kk], fb, pb);
     }
   };
